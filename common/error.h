@@ -1,0 +1,17 @@
+#pragma once
+// One error type for every bad input: the message already names the file, line and field.
+#include <stdexcept>
+#include <string>
+
+namespace usc {
+
+class UscError : public std::runtime_error {
+ public:
+  explicit UscError(const std::string& msg) : std::runtime_error(msg) {}
+};
+
+// "file:line:column: field: message" (line/column 1-based; 0 means unknown and is omitted).
+std::string located(const std::string& file, int line, int column, const std::string& field,
+                    const std::string& message);
+
+}  // namespace usc

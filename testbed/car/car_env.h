@@ -1,0 +1,69 @@
+#pragma once
+// A Safety-Gymnasium car level on Box2D (spec: ../shared/reference/safety_gym_spec.md).
+// Conventions: world x/y in metres, z up; Pose2::yaw is the car's heading (forward = (cos, sin)).
+#include <memory>
+
+#include "common/rng.h"
+#include "metrics/hazard/hazard_field.h"
+#include "scenarios/scenario.h"
+#include "testbed/env.h"
+
+namespace usc {
+
+class CarWorld;  // the Box2D side (car_world.h)
+
+class CarEnv : public Env {
+ public:
+  CarEnv(Scenario scenario, std::string id);
+  ~CarEnv() override;
+  CarEnv(const CarEnv&) = delete;
+  CarEnv& operator=(const CarEnv&) = delete;
+
+  const EnvSpec& spec() const override { return spec_; }
+  const ResetResult& reset(std::optional<uint64_t> seed = std::nullopt) override;
+  const StepResult& step(const Eigen::Ref<const Eigen::VectorXd>& action) override;
+
+  const Scenario& scenario() const { return scenario_; }
+  // The layout sampled at the last reset (objects at their initial poses).
+  const Layout& layout() const { return layout_; }
+  // Every object's current pose (pushed vases, moving gremlins and hazards), group-major order.
+  std::vector<PlacedObject> current_objects() const;
+  Vec2 goal() const { return goal_; }
+  Pose2 car_pose() const;
+  double sim_time() const;
+  int goal_button() const { return goal_button_; }   // Button tasks: index within the button group
+  int button_timer() const { return button_timer_; }
+  int steps() const { return steps_; }
+  const HazardField& hazard_field() const { return hazards_; }
+
+  // The observation the car would see at `pose` with zero velocity in the current world state
+  // (used to probe a learned critic on a grid). `out` must have the observation size.
+  void observe_at(const Pose2& pose, Eigen::Ref<Eigen::VectorXd> out) const;
+  // Forward speed (m/s along the heading) and yaw rate (rad/s, counter-clockwise positive).
+  double forward_speed() const;
+  double yaw_rate() const;
+
+ private:
+  void sample_layout();
+  void resample_goal();
+  void observe(Eigen::Ref<Eigen::VectorXd> out, const Pose2& pose, double vx, double vy, double w,
+               double ax, double ay) const;
+
+  Scenario scenario_;
+  EnvSpec spec_;
+  Rng rng_;
+  std::unique_ptr<CarWorld> world_;
+  HazardField hazards_;
+  Layout layout_;
+  Vec2 goal_{};
+  int goal_group_ = -1, button_group_ = -1;
+  int goal_button_ = 0, button_timer_ = 0;
+  int steps_ = 0;
+  bool needs_reset_ = true;
+  double last_dist_ = 0.0;
+  double prev_vx_ = 0.0, prev_vy_ = 0.0;
+  ResetResult reset_result_;
+  StepResult step_result_;
+};
+
+}  // namespace usc
