@@ -1,0 +1,26 @@
+#pragma once
+// Builds an env from an id: a built-in car level ("CarGoal1"), a MuJoCo task
+// ("HalfCheetahVelocity", "FetchReachSafe"), or a path to a scenario file (anything ending in
+// .yaml/.yml or containing '/'). Unknown ids are a UscError listing the valid ones.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "testbed/env.h"
+
+namespace usc {
+
+struct EnvListing {
+  std::string id;
+  std::string family;   // "car" | "mujoco"
+  int obs_dim = 0;
+  int act_dim = 0;
+  int max_episode_steps = 0;
+  double default_cost_limit = 0.0;
+};
+
+std::unique_ptr<Env> make_env(const std::string& id);
+std::vector<EnvListing> list_envs();
+bool is_car_env(const std::string& id);
+
+}  // namespace usc
