@@ -2,6 +2,13 @@
 // The hazard field: the single source of truth for hazard cost (DESIGN.md). The car env's
 // per-step hazard cost and the ground-truth cost maps both call this code, so a new hazard
 // shape in a scenario file works in both at once. Geometry queries run on FCL.
+//
+// How a query is answered (docs/cost_maps.md): each hazard is an FCL object (a thin prism, see
+// hazard_fcl.h). Candidates are culled by bounding circles (or FCL's DynamicAABBTree broad phase
+// for many hazards); containment and the inside depth come from the exact 2D geometry
+// (shape2d.h); the outside distance to the nearest hazard is an FCL distance query.
+// Queries reuse internal FCL query objects: one HazardField must not be queried from two
+// threads at once (make one field per thread).
 #include <memory>
 #include <vector>
 
@@ -33,6 +40,17 @@ class HazardField {
   Pose2 pose(int i) const;             // current pose of hazard i
   const Shape& shape(int i) const;
   bool constrained(int i) const;
+  double cost(int i) const;            // the group's cost scale (ObjectGroup::cost)
+  int group(int i) const;              // index into Scenario::groups
+  double bounding_radius(int i) const; // of the shape about its pose
+  double time() const;                 // the last set_time() (0 after construction)
+  bool moving() const;                 // any hazard has a Motion
+
+  // Which way candidates are found: a bounding-circle loop, FCL's DynamicAABBTree broad phase,
+  // or Auto (the tree from kTreeMinHazards hazards on, where it pays; see docs/benchmarks.md).
+  enum class BroadPhase { Auto, Linear, Tree };
+  static constexpr int kTreeMinHazards = 48;
+  void set_broad_phase(BroadPhase b);
 
   // Point mode: reproduces the reference's centre-distance rule exactly for circles
   // (inside iff d < r, graded = r - d).
@@ -42,6 +60,10 @@ class HazardField {
   HazardQuery at(const Pose2& car, HazardMode mode) const {
     return mode == HazardMode::Point ? at_point(car.x, car.y) : at_footprint(car);
   }
+  // The indices of the constrained hazards counted in n_overlapping, ascending.
+  void overlapping(const Pose2& car, HazardMode mode, std::vector<int>& out) const;
+  // Signed distance from a point to hazard i alone, through FCL outside and the exact 2D depth inside.
+  double signed_distance_to(int i, double x, double y) const;
 
  private:
   struct Impl;
