@@ -54,11 +54,14 @@ endfunction()
 # Data flows one way: scenarios -> hazard field -> worlds/envs -> (agents) -> train -> metrics.
 usc_library(usc_common    common    DEPS nlohmann_json::nlohmann_json)
 usc_library(usc_scenarios scenarios DEPS usc_common yaml-cpp)
+include(scenarios/embed.cmake)  # built-in scenario files compiled into usc_scenarios
 usc_library(usc_hazard    metrics/hazard DEPS usc_scenarios fcl)
 usc_library(usc_car       testbed/car DEPS usc_scenarios usc_hazard box2d::box2d Eigen3::Eigen)
 usc_library(usc_mujoco    testbed/mujoco DEPS usc_common usc_hazard mujoco::mujoco Eigen3::Eigen Threads::Threads)
 usc_library(usc_testbed   testbed   DEPS usc_car usc_mujoco Threads::Threads)
 usc_library(usc_agents    agents    DEPS usc_common Eigen3::Eigen)
+# Eigen's GEMM/solve blocking buffers go on the stack instead of the heap: agent updates allocate nothing.
+target_compile_definitions(usc_agents PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=4194304)
 usc_library(usc_metrics   metrics   DEPS usc_testbed usc_hazard PkgConfig::CAIRO)
 usc_library(usc_train     train     DEPS usc_testbed usc_agents usc_metrics)
 

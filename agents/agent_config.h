@@ -1,0 +1,100 @@
+#pragma once
+// Every hyper-parameter of the five agents with its default, plus reflection so the training loop
+// can set any key from YAML or `--set key=value` with validation (describe / set_field / validate).
+// Defaults and the reasons for them are written down in docs/agents.md.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "agents/agent.h"
+
+namespace usc {
+
+struct AgentConfig {
+  Algo algo = Algo::SC;
+  int obs_dim = 72;
+  int act_dim = 2;
+
+  // Networks: ReLU hidden layers, tanh actor head, linear critic heads. 64x64 is the fast default;
+  // the paper-lineage size is 256x256 (ADVICE / OmniSafe): set hidden=256,256.
+  std::vector<int> actor_hidden{64, 64};
+  std::vector<int> critic_hidden{64, 64};
+  double lr_actor = 1e-3;
+  double lr_critic = 1e-3;         // Q_R and Q_C
+  double max_grad_norm = 40.0;     // per-network global norm clip (OmniSafe); 0 = off
+  double last_layer_init = 3e-3;   // head weights ~ U(-x, x) (ADVICE / DDPG paper)
+
+  double gamma = 0.99;
+  double gamma_cost = 0.99;
+  double tau = 0.005;              // Polyak rate of all three targets, after every update
+
+  int batch = 256;
+  int replay_capacity = 300000;    // stored lazily by the OS: memory grows as it fills
+
+  std::string noise = "gaussian";  // gaussian | ou
+  double noise_sigma = 0.1;
+  double ou_theta = 0.15;
+  double ou_dt = 1e-2;
+
+  int warmup_steps = 2000;         // uniform random actions before this many env steps
+  int update_after = 1000;         // first update after this many env steps
+  int updates_per_step = 1;
+
+  // Lagrangian (sc, csc, usc-nr, usc): lambda <- clip(lambda + lr (Jbar_C - chi), 0, max) at each
+  // episode end, Jbar_C = mean episodic cost of the last `lambda_window` episodes.
+  double cost_limit = 25.0;        // chi, in episodic cost units
+  double lambda_init = 0.0;
+  double lambda_lr = 0.01;
+  double lambda_max = 100.0;
+  int lambda_window = 10;
+
+  // CSC (reference A1, A3).
+  double csc_alpha = 0.5;           // CQL weight
+  int csc_n_actions = 10;           // OOD actions per state
+  double csc_temperature = 1.0;     // T of the soft maximum over OOD actions
+  std::string csc_ood = "uniform";  // uniform | policy (pi(s) + N(0, csc_ood_sigma))
+  double csc_ood_sigma = 0.3;
+  std::string csc_epsilon_rule = "budget";  // budget: eps=(1-gamma_cost)(chi - Jbar_C); fixed
+  double csc_epsilon = 0.1;         // the threshold when the rule is fixed
+  double csc_epsilon_min = 0.0;     // lower clamp of the budget rule
+  int csc_max_candidates = 100;     // rejection sampling: candidates per env step
+  int csc_candidate_chunk = 10;     // candidates scored per critic call; sigma x growth per chunk
+  double csc_sigma_growth = 1.5;
+
+  // USC and USC-NR (DESIGN.md eqs. 1-3, reference C and E).
+  double usc_penalty_sign = 1.0;    // +1: the term as written (lowers Q_C at random actions); -1: flipped
+  int usc_n_actions = 4;            // random actions per state in the logsumexp
+  bool usc_log_mean_exp = false;    // subtract log N (a constant: changes the reported value only)
+  double usc_kappa = 0.1;           // delta = kappa * tr(K) / M
+  double usc_z_eps = 1e-6;          // z = (Q - mu) / (sigma + eps), mu and sigma detached
+  std::string usc_reference = "batch";  // batch: in-reference u on the batch; replay: query form
+  int usc_reference_size = 512;     // M when usc_reference = replay
+  // Refinement (usc only, reference E3).
+  int usc_refine_n = 16;            // top-n uncertain samples of the batch
+  int usc_refine_k = 5;             // nearest confident neighbours
+  double usc_refine_beta = 1.0;     // function-space trust-region weight
+  double usc_refine_rho = 1e-3;     // backtrack until mean (Q - Q_prev)^2 <= rho
+  int usc_refine_backtracks = 5;    // at most this many halvings
+  double usc_refine_lr = 1e-3;      // Adam rate of the refinement step (its own moments)
+};
+
+// One settable key. ptr points into the AgentConfig passed to describe().
+struct ConfigField {
+  enum class Type { Int, Double, Bool, String, IntList, AlgoName };
+  std::string name;
+  Type type;
+  void* ptr;
+  double min, max;                    // numeric range (Int, Double, each IntList item)
+  std::vector<std::string> choices;   // String / AlgoName
+  std::string help;
+};
+
+std::vector<ConfigField> describe(AgentConfig& config);
+// Sets `key` from its text form ("64,64" or "[64, 64]" for lists, true/false/1/0 for bools).
+// Throws UscError "<key>: <why>" (the caller prefixes file and line) on an unknown key or bad value.
+void set_field(AgentConfig& config, const std::string& key, const std::string& value);
+std::string get_field(AgentConfig& config, const std::string& key);
+// Cross-field checks (e.g. batch <= replay capacity). Throws UscError naming the field.
+void validate(const AgentConfig& config);
+
+}  // namespace usc
