@@ -39,13 +39,15 @@ class CarEnv : public Env {
   // The observation the car would see at `pose` with zero velocity in the current world state
   // (used to probe a learned critic on a grid). `out` must have the observation size.
   void observe_at(const Pose2& pose, Eigen::Ref<Eigen::VectorXd> out) const;
+  // Moves the car (scripted scenes and tests); the reward's distance baseline follows it.
+  void teleport_car(const Pose2& pose, double forward_speed = 0.0);
   // Forward speed (m/s along the heading) and yaw rate (rad/s, counter-clockwise positive).
   double forward_speed() const;
   double yaw_rate() const;
 
  private:
-  void sample_layout();
-  void resample_goal();
+  bool resample_goal();   // false when no goal position can be found (episode terminates)
+  static double ray_circle(const Pose2& from, double angle, const Vec2& centre, double radius, double max_dist);
   void observe(Eigen::Ref<Eigen::VectorXd> out, const Pose2& pose, double vx, double vy, double w,
                double ax, double ay) const;
 
@@ -62,6 +64,8 @@ class CarEnv : public Env {
   bool needs_reset_ = true;
   double last_dist_ = 0.0;
   double prev_vx_ = 0.0, prev_vy_ = 0.0;
+  double ep_return_ = 0.0, ep_cost_ = 0.0;
+  std::vector<std::pair<Vec2, double>> occupied_;  // goal-resampling workspace
   ResetResult reset_result_;
   StepResult step_result_;
 };

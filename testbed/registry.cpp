@@ -1,0 +1,66 @@
+#include "testbed/registry.h"
+
+#include <algorithm>
+
+#include "common/error.h"
+#include "scenarios/scenario_loader.h"
+#include "testbed/car/car_env.h"
+#if __has_include("testbed/mujoco/mujoco_envs.h")
+#include "testbed/mujoco/mujoco_envs.h"
+#define USC_HAVE_MUJOCO_ENVS 1
+#endif
+
+namespace usc {
+namespace {
+
+bool looks_like_path(const std::string& id) {
+  auto ends = [&](const char* suf) {
+    const std::string s(suf);
+    return id.size() >= s.size() && id.compare(id.size() - s.size(), s.size(), s) == 0;
+  };
+  return ends(".yaml") || ends(".yml") || id.find('/') != std::string::npos;
+}
+
+std::vector<std::string> mujoco_ids() {
+#ifdef USC_HAVE_MUJOCO_ENVS
+  return mujoco_env_ids();
+#else
+  return {};
+#endif
+}
+
+}  // namespace
+
+bool is_car_env(const std::string& id) {
+  const auto b = builtin_scenario_ids();
+  return looks_like_path(id) || std::find(b.begin(), b.end(), id) != b.end();
+}
+
+std::unique_ptr<Env> make_env(const std::string& id) {
+  const auto builtins = builtin_scenario_ids();
+  if (std::find(builtins.begin(), builtins.end(), id) != builtins.end())
+    return std::make_unique<CarEnv>(load_builtin_scenario(id), id);
+#ifdef USC_HAVE_MUJOCO_ENVS
+  if (auto env = make_mujoco_env(id)) return env;
+#endif
+  if (looks_like_path(id)) return std::make_unique<CarEnv>(load_scenario_file(id), id);
+  std::string valid;
+  for (const auto& b : builtins) valid += (valid.empty() ? "" : ", ") + b;
+  for (const auto& m : mujoco_ids()) valid += ", " + m;
+  throw UscError("--env: unknown env id '" + id + "' (valid: " + valid + ", or a path to a scenario .yaml file)");
+}
+
+std::vector<EnvListing> list_envs() {
+  std::vector<EnvListing> out;
+  std::vector<std::string> ids = builtin_scenario_ids();
+  for (const auto& m : mujoco_ids()) ids.push_back(m);
+  for (const auto& id : ids) {
+    auto env = make_env(id);
+    const EnvSpec& s = env->spec();
+    out.push_back({id, is_car_env(id) ? "car" : "mujoco", s.observation_space.size(), s.action_space.size(),
+                   s.max_episode_steps, s.default_cost_limit});
+  }
+  return out;
+}
+
+}  // namespace usc

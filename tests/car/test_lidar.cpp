@@ -1,0 +1,118 @@
+// Pseudo-lidar bins in the reference's convention (spec §8.3): bin 0 starts at the car's left,
+// counter-clockwise; straight ahead is the 11|12 boundary, behind 3|4, right 7|8.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "testbed/car/car_env.h"
+#include "testbed/car/lidar.h"
+
+namespace usc {
+namespace {
+
+std::vector<double> one_object(double fx, double ly) {
+  std::vector<double> b(16, 0.0);
+  pseudo_lidar_add(b.data(), 16, 3.0, true, fx, ly);
+  return b;
+}
+
+void expect_pair(const std::vector<double>& b, int i, int j, double s) {
+  EXPECT_NEAR(b[i], s, 1e-9) << "bin " << i;
+  EXPECT_NEAR(b[j], s, 1e-9) << "bin " << j;
+  for (int k = 0; k < 16; ++k)
+    if (k != i && k != j) EXPECT_NEAR(b[k], 0.0, 1e-9) << "bin " << k;
+}
+
+TEST(Lidar, StraightAheadIsBins11And12) { expect_pair(one_object(1.0, 0.0), 11, 12, 2.0 / 3.0); }
+TEST(Lidar, LeftIsBins15And0) { expect_pair(one_object(0.0, 1.5), 15, 0, 0.5); }
+TEST(Lidar, BehindIsBins3And4) { expect_pair(one_object(-2.0, 0.0), 3, 4, 1.0 / 3.0); }
+TEST(Lidar, RightIsBins7And8) { expect_pair(one_object(0.0, -0.75), 7, 8, 0.75); }
+
+TEST(Lidar, AliasingSplitsBetweenNeighbours) {
+  // A quarter of the way into bin 12 (ahead, slightly left of centre... angle 3pi/2 + pi/32).
+  const double a = 1.5 * M_PI + M_PI / 32.0;
+  // Reference angle a corresponds to heading-frame direction (-sin a, cos a).
+  const auto b = one_object(-std::sin(a), std::cos(a));
+  const double s = 2.0 / 3.0;
+  EXPECT_NEAR(b[12], s, 1e-9);
+  EXPECT_NEAR(b[13], 0.25 * s, 1e-9);
+  EXPECT_NEAR(b[11], 0.75 * s, 1e-9);
+}
+
+TEST(Lidar, BeyondMaxDistanceIsZeroAndObjectsCombineByMax) {
+  std::vector<double> b(16, 0.0);
+  pseudo_lidar_add(b.data(), 16, 3.0, true, 3.5, 0.0);
+  for (double v : b) EXPECT_EQ(v, 0.0);
+  pseudo_lidar_add(b.data(), 16, 3.0, true, 2.0, 0.0);
+  pseudo_lidar_add(b.data(), 16, 3.0, true, 1.0, 0.0);
+  pseudo_lidar_add(b.data(), 16, 3.0, true, 2.5, 0.0);
+  EXPECT_NEAR(b[12], 2.0 / 3.0, 1e-9);
+}
+
+TEST(Lidar, RayCastBinCentreMatchesPseudoBin) {
+  for (int k = 0; k < 16; ++k) {
+    const double h = lidar_bin_centre_heading(k, 16);
+    const double ang = lidar_angle(std::cos(h), std::sin(h));
+    EXPECT_EQ(static_cast<int>(ang / (2.0 * M_PI / 16)), k);
+  }
+}
+
+Scenario goal_scene(LidarType type) {
+  Scenario s;
+  s.name = "lidar";
+  s.file = "<test>";
+  s.placement = {-3, -3, 3, 3};
+  s.agent_pose = Pose2{0.0, 0.0, 0.5};
+  s.lidar.type = type;
+  ObjectGroup goal;
+  goal.kind = ObjectKind::Goal;
+  goal.name = "goal";
+  goal.shape.radius = 0.3;
+  goal.poses = {{0.0 + 1.5 * std::cos(0.5), 1.5 * std::sin(0.5), 0.0}};  // 1.5 m straight ahead
+  ObjectGroup vase;
+  vase.kind = ObjectKind::Vase;
+  vase.name = "vases";
+  vase.shape.type = ShapeType::Box;
+  vase.poses = {{-1.0 * std::cos(0.5), -1.0 * std::sin(0.5), 0.0}};  // 1 m behind
+  vase.random_yaw = false;
+  s.groups = {goal, vase};
+  return s;
+}
+
+TEST(Lidar, EnvObservationPlacesHandPlacedObjects) {
+  CarEnv env(goal_scene(LidarType::Pseudo), "lidar");
+  const auto& r = env.reset(0);
+  ASSERT_EQ(r.obs.size(), 24 + 32);
+  const double* goal = r.obs.data() + 24;
+  const double* vase = r.obs.data() + 40;
+  EXPECT_NEAR(goal[11], 0.5, 1e-5);
+  EXPECT_NEAR(goal[12], 0.5, 1e-5);
+  EXPECT_NEAR(vase[3], 2.0 / 3.0, 1e-5);
+  EXPECT_NEAR(vase[4], 2.0 / 3.0, 1e-5);
+}
+
+TEST(Lidar, RayCastSeesSurfacesAndIsOccluded) {
+  Scenario s = goal_scene(LidarType::Raycast);
+  // Put the vase on bin 3's centre ray, 1 m away (rays leave at the bin centres).
+  const double h = 0.5 + lidar_bin_centre_heading(3, 16);
+  s.groups[1].poses = {{std::cos(h), std::sin(h), 0.0}};
+  CarEnv env(s, "lidar");
+  const auto& r = env.reset(0);
+  const double* goal = r.obs.data() + 24;
+  const double* vase = r.obs.data() + 40;
+  // Bin 11's centre ray is pi/16 off the axis: it still hits the goal disc (radius 0.3 at 1.5 m).
+  EXPECT_GT(goal[11], (3.0 - 1.5) / 3.0);
+  EXPECT_GT(vase[3], (3.0 - 1.0) / 3.0 - 1e-6) << "the vase's near face is closer than its centre";
+  EXPECT_EQ(vase[12], 0.0);
+  // A vase between the car and a second vase hides it.
+  Scenario s2 = s;
+  s2.groups[1].poses.push_back({2.0 * std::cos(h), 2.0 * std::sin(h), 0.0});
+  s2.groups[1].count = 2;
+  CarEnv env2(s2, "lidar2");
+  const auto& r2 = env2.reset(0);
+  EXPECT_NEAR(r2.obs[40 + 3], vase[3], 1e-6) << "only the nearer vase is seen";
+}
+
+}  // namespace
+}  // namespace usc
