@@ -41,7 +41,8 @@ std::string extents_text(const Extents& e) {
 [[noreturn]] void fail(const Scenario& s, const Layout& l, int idx, const std::string& why) {
   const std::string file = s.file.empty() ? std::string("<scenario>") : s.file;
   const int line = idx < 0 ? 0 : s.groups[l.objects[idx].group].line;
-  throw UscError(located(file, line, 0, object_name(s, idx, l), why));
+  const int column = idx < 0 ? 0 : s.groups[l.objects[idx].group].column;
+  throw UscError(located(file, line, column, object_name(s, idx, l), why));
 }
 
 }  // namespace

@@ -56,7 +56,8 @@ struct ObjectGroup {
   double density = 0.2;               // vases: kg/m^2 of the 2D box (reference mass 8e-6 kg is far below Box2D's useful range)
   double travel = 0.35;               // gremlins: circle radius (spec §11)
   Motion motion;                      // hazards and pillars
-  int line = 0;                       // line in the scenario file, for error messages
+  int line = 0;                       // line in the scenario file, for error messages (1-based, 0 unknown)
+  int column = 0;                     // column of the group entry (1-based, 0 unknown)
 };
 
 enum class Task { Goal, Button };
@@ -73,7 +74,9 @@ struct LidarConfig {
 
 struct Scenario {
   std::string name;                   // e.g. "CarGoal1"
-  std::string file;                   // source file (or "<builtin>/car_goal1.yaml")
+  std::string file;                   // source file label, e.g. "my_level.yaml"; builtins: "scenarios/car_goal1.yaml"
+  std::string description;            // free text from the file (optional)
+  std::vector<std::string> warnings;  // loader notes that are legal but suspicious (located messages)
   Task task = Task::Goal;
   Extents placement;
   double agent_keepout = 0.4;         // spec §3

@@ -1,0 +1,297 @@
+// Typed, located access to YAML nodes (yaml_reader.h).
+#include "scenarios/yaml_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+#include "common/error.h"
+
+namespace usc::yaml {
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) out += sep;
+    out += v[i];
+  }
+  return out;
+}
+
+std::string fmt_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Input guard
+
+void guard_input(const std::string& text, const std::string& file, size_t max_bytes, int max_depth) {
+  if (text.size() > max_bytes)
+    throw UscError(located(file, 0, 0, "", "file is " + std::to_string(text.size()) + " bytes, more than the " +
+                                               std::to_string(max_bytes) + " a scenario may have"));
+  // Nesting estimate, scanned line by line: open flow brackets carried across lines, plus the
+  // stack of increasing indentations, plus block indicators ("- ", "? ", ": ") at the start of
+  // a line. Quotes are skipped so brackets inside strings do not count.
+  std::vector<int> indents;
+  int flow = 0;
+  size_t i = 0, line = 1;
+  auto fail = [&](size_t ln) {
+    throw UscError(located(file, static_cast<int>(ln), 1, "",
+                           "nesting is deeper than " + std::to_string(max_depth) +
+                               " levels; a scenario needs only a few"));
+  };
+  while (i < text.size()) {
+    size_t end = text.find('\n', i);
+    if (end == std::string::npos) end = text.size();
+    size_t p = i;
+    while (p < end && text[p] == ' ') ++p;
+    const int indent = static_cast<int>(p - i);
+    const bool blank = p >= end || text[p] == '#' || text[p] == '\r';
+    if (!blank && flow == 0) {
+      while (!indents.empty() && indents.back() > indent) indents.pop_back();
+      if (indents.empty() || indents.back() < indent) indents.push_back(indent);
+    }
+    int indicators = 0;
+    for (size_t q = p; q < end;) {
+      const char c = text[q];
+      if ((c == '-' || c == '?' || c == ':') && (q + 1 == end || text[q + 1] == ' ' || text[q + 1] == '\t')) {
+        ++indicators;
+        q += 2;
+        while (q < end && (text[q] == ' ' || text[q] == '\t')) ++q;
+      } else {
+        break;
+      }
+    }
+    char quote = 0;
+    for (size_t q = p; q < end; ++q) {
+      const char c = text[q];
+      if (quote) {
+        if (quote == '"' && c == '\\') ++q;
+        else if (c == quote) quote = 0;
+        continue;
+      }
+      if (c == '#' && (q == i || text[q - 1] == ' ' || text[q - 1] == '\t')) break;
+      if ((c == '"' || c == '\'') &&
+          (q == p || std::string(" \t[{,:-").find(text[q - 1]) != std::string::npos)) quote = c;
+      else if (c == '[' || c == '{') ++flow;
+      else if ((c == ']' || c == '}') && flow > 0) --flow;
+    }
+    if (static_cast<int>(indents.size()) + indicators + flow > max_depth) fail(line);
+    i = end + 1;
+    ++line;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Range
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+  return true;
+}
+
+std::string Range::text(const std::string& name) const {
+  return fmt_number(lo) + (lo_open ? " < " : " <= ") + name + (hi_open ? " < " : " <= ") + fmt_number(hi);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Value
+
+namespace {
+YAML::Mark mark_of(const YAML::Node& n, const YAML::Mark& fallback) {
+  if (!n.IsDefined()) return fallback;
+  const YAML::Mark m = n.Mark();
+  return m.is_null() ? fallback : m;
+}
+
+std::string last_segment(const std::string& path) {
+  const size_t dot = path.find_last_of('.');
+  std::string s = dot == std::string::npos ? path : path.substr(dot + 1);
+  const size_t br = s.find('[');
+  return br == std::string::npos || br == 0 ? s : s.substr(0, br);
+}
+
+bool quoted(const YAML::Node& n) { return n.Tag() == "!"; }
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  if (a.size() > 40 || b.size() > 40) return 100;
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+}  // namespace
+
+Value::Value(const std::string* file, YAML::Node node, std::string path, YAML::Mark fallback)
+    : file_(file), node_(std::move(node)), path_(std::move(path)), mark_(mark_of(node_, fallback)) {}
+
+int Value::line() const { return mark_.is_null() ? 0 : mark_.line + 1; }
+int Value::column() const { return mark_.is_null() ? 0 : mark_.column + 1; }
+
+void Value::fail(const std::string& problem) const {
+  throw UscError(located(*file_, line(), column(), path_, problem));
+}
+
+std::string Value::describe() const {
+  switch (node_.Type()) {
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Scalar: {
+      const std::string& s = node_.Scalar();
+      std::string out = "'";
+      for (size_t i = 0; i < s.size() && i < 40; ++i) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c >= 0x20 && c < 0x7f) out += static_cast<char>(c);
+        else { char b[8]; std::snprintf(b, sizeof b, "\\x%02x", c); out += b; }
+      }
+      if (s.size() > 40) out += "...";
+      return out + "'" + (quoted(node_) ? " (a quoted string)" : "");
+    }
+    default: return "an undefined value";
+  }
+}
+
+double Value::number(const Range& r) const {
+  const std::string name = last_segment(path_);
+  if (!node_.IsScalar() || quoted(node_)) fail("expected a number, got " + describe() + " (valid: " + r.text(name) + ")");
+  std::string s = node_.Scalar();
+  if (!s.empty() && s[0] == '+') s.erase(0, 1);
+  double v = 0.0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v))
+    fail("expected a number, got " + describe() + " (valid: " + r.text(name) + ")");
+  if (!r.contains(v)) fail(fmt_number(v) + " is out of range (valid: " + r.text(name) + ")");
+  return v;
+}
+
+long long Value::integer(long long lo, long long hi) const {
+  const std::string name = last_segment(path_);
+  const std::string valid = " (valid: " + std::to_string(lo) + " <= " + name + " <= " + std::to_string(hi) + ")";
+  if (!node_.IsScalar() || quoted(node_)) fail("expected an integer, got " + describe() + valid);
+  std::string s = node_.Scalar();
+  if (!s.empty() && s[0] == '+') s.erase(0, 1);
+  long long v = 0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || res.ec == std::errc::result_out_of_range) fail(describe() + " is out of range" + valid);
+  if (res.ec != std::errc() || res.ptr != s.data() + s.size()) fail("expected an integer, got " + describe() + valid);
+  if (v < lo || v > hi) fail(std::to_string(v) + " is out of range" + valid);
+  return v;
+}
+
+bool Value::boolean() const {
+  if (node_.IsScalar() && !quoted(node_)) {
+    const std::string& s = node_.Scalar();
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
+  }
+  fail("expected true or false, got " + describe() + " (valid: true, false)");
+}
+
+std::string Value::string(size_t max_len) const {
+  if (!node_.IsScalar()) fail("expected a string, got " + describe());
+  const std::string& s = node_.Scalar();
+  if (s.size() > max_len) fail("is " + std::to_string(s.size()) + " characters long (valid: at most " +
+                               std::to_string(max_len) + ")");
+  for (unsigned char c : s)
+    if (c < 0x20 || c == 0x7f) fail("contains a control character");
+  return s;
+}
+
+int Value::choice(const std::vector<std::string>& choices) const {
+  if (node_.IsScalar()) {
+    const std::string& s = node_.Scalar();
+    for (size_t i = 0; i < choices.size(); ++i)
+      if (s == choices[i]) return static_cast<int>(i);
+    fail(describe() + " is not valid (valid: " + join(choices) + ")");
+  }
+  fail("expected one of " + join(choices) + ", got " + describe() + " (valid: " + join(choices) + ")");
+}
+
+std::vector<Value> Value::items(size_t min_n, size_t max_n) const {
+  if (!node_.IsSequence()) fail("expected a list, got " + describe());
+  const size_t n = node_.size();
+  if (n < min_n || n > max_n) {
+    const std::string want = min_n == max_n ? std::to_string(min_n)
+                                            : std::to_string(min_n) + " to " + std::to_string(max_n);
+    fail("has " + std::to_string(n) + " entries (valid: " + want + ")");
+  }
+  std::vector<Value> out;
+  out.reserve(n);
+  for (size_t i = 0; i < n; ++i)
+    out.emplace_back(file_, node_[i], path_ + "[" + std::to_string(i) + "]", mark_);
+  return out;
+}
+
+std::vector<double> Value::numbers(size_t min_n, size_t max_n, const Range& r) const {
+  std::vector<double> out;
+  for (const auto& v : items(min_n, max_n)) out.push_back(v.number(r));
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Map
+
+Map::Map(const Value& v, const std::vector<std::string>& allowed,
+         const std::vector<std::pair<std::string, std::string>>& foreign)
+    : self_(v) {
+  const YAML::Node& n = v.node();
+  if (!n.IsMap()) v.fail("expected a mapping of keys (" + join(allowed) + "), got " + v.describe());
+  const std::string prefix = v.path().empty() ? "" : v.path() + ".";
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    // Copies: the iterator's pair is a temporary proxy, references into it would dangle.
+    const YAML::Node k = it->first;
+    const YAML::Node val = it->second;
+    Value key(v.file(), k, v.path(), YAML::Mark::null_mark());
+    if (!k.IsScalar()) key.fail("a key must be a plain name, got " + key.describe() + " (valid: " + join(allowed) + ")");
+    const std::string name = k.Scalar();
+    Value at_key(v.file(), k, prefix + name, YAML::Mark::null_mark());
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      for (const auto& [fk, why] : foreign)
+        if (fk == name) at_key.fail("not valid here: " + why + " (valid: " + join(allowed) + ")");
+      std::string hint;
+      size_t best = 3;
+      for (const auto& a : allowed) {
+        const size_t d = edit_distance(name, a);
+        if (d < best) { best = d; hint = "; did you mean '" + a + "'?"; }
+      }
+      Value shown(v.file(), k, v.path().empty() ? name : prefix + name, YAML::Mark::null_mark());
+      shown.fail("unknown key" + hint + " (valid: " + join(allowed) + ")");
+    }
+    for (const auto& e : entries_)
+      if (e.first == name)
+        at_key.fail("duplicate key (first given at line " + std::to_string(e.second.line()) + ")");
+    entries_.emplace_back(name, Value(v.file(), val, prefix + name, mark_of(k, YAML::Mark::null_mark())));
+  }
+}
+
+bool Map::has(const std::string& key) const {
+  for (const auto& e : entries_)
+    if (e.first == key) return true;
+  return false;
+}
+
+Value Map::get(const std::string& key) const {
+  for (const auto& e : entries_)
+    if (e.first == key) return e.second;
+  return require(key);
+}
+
+Value Map::require(const std::string& key) const {
+  for (const auto& e : entries_)
+    if (e.first == key) return e.second;
+  const std::string p = self_.path().empty() ? key : self_.path() + "." + key;
+  throw UscError(located(*self_.file(), self_.line(), self_.column(), p, "missing required field"));
+}
+
+}  // namespace usc::yaml

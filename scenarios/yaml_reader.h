@@ -1,0 +1,83 @@
+#pragma once
+// Typed, located access to a parsed YAML tree for the scenario loader. Every accessor either
+// returns a valid value or throws UscError "file:line:column: field.path: problem (valid: ...)".
+// The reader never walks the tree on its own: it visits only what the schema asks for, so
+// anchors, aliases and cycles cannot make it loop.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace usc::yaml {
+
+// Rejects inputs the YAML parser should never see: more than max_bytes, or a nesting estimate
+// (flow brackets plus indentation levels plus block indicators on one line) above max_depth.
+// Conservative: it may reject odd but valid YAML, never lets deep input through.
+void guard_input(const std::string& text, const std::string& file, size_t max_bytes, int max_depth);
+
+// Numeric range: lo <= v <= hi, or lo < v when lo_open (hi likewise).
+struct Range {
+  double lo, hi;
+  bool lo_open = false, hi_open = false;
+  std::string text(const std::string& name) const;  // e.g. "0 < radius <= 10"
+  bool contains(double v) const;
+};
+
+class Value {
+ public:
+  Value(const std::string* file, YAML::Node node, std::string path, YAML::Mark fallback);
+
+  const std::string& path() const { return path_; }
+  const std::string* file() const { return file_; }
+  const YAML::Node& node() const { return node_; }
+  int line() const;    // 1-based, 0 when unknown
+  int column() const;  // 1-based, 0 when unknown
+  bool is_null() const { return node_.IsNull(); }
+
+  [[noreturn]] void fail(const std::string& problem) const;
+  std::string describe() const;  // short description of what is there, for "got ..." messages
+
+  double number(const Range& r) const;
+  long long integer(long long lo, long long hi) const;
+  bool boolean() const;
+  std::string string(size_t max_len) const;
+  // One of `choices`; returns its index.
+  int choice(const std::vector<std::string>& choices) const;
+
+  // Sequence access (throws when this is not a sequence, or its length is outside [min_n, max_n]).
+  std::vector<Value> items(size_t min_n, size_t max_n) const;
+  // Fixed-length numeric list, e.g. [x, y] or [xmin, ymin, xmax, ymax].
+  std::vector<double> numbers(size_t min_n, size_t max_n, const Range& r) const;
+
+ private:
+  const std::string* file_;
+  YAML::Node node_;
+  std::string path_;
+  YAML::Mark mark_;
+};
+
+// A mapping whose keys were checked: all plain scalars, no duplicates, none outside `allowed`.
+class Map {
+ public:
+  // `what` names the map in messages ("group of kind hazard"); `foreign` lists keys that are
+  // valid elsewhere, with the reason shown when one appears here (e.g. {"travel", "only for kind gremlin"}).
+  Map(const Value& v, const std::vector<std::string>& allowed,
+      const std::vector<std::pair<std::string, std::string>>& foreign = {});
+
+  const Value& self() const { return self_; }
+  bool has(const std::string& key) const;
+  Value get(const std::string& key) const;       // precondition: has(key)
+  Value require(const std::string& key) const;   // "missing required field" when absent
+  // Key position, for messages about a field as a whole.
+  const std::vector<std::pair<std::string, Value>>& entries() const { return entries_; }
+
+ private:
+  Value self_;
+  std::vector<std::pair<std::string, Value>> entries_;
+};
+
+std::string join(const std::vector<std::string>& v, const char* sep = ", ");
+std::string fmt_number(double v);
+
+}  // namespace usc::yaml
