@@ -319,4 +319,16 @@ double HazardField::signed_distance_to(int i, double x, double y) const {
   return impl_->exact(h, p, impl_->analytic(h, p));
 }
 
+double HazardField::signed_distance_2d(int i, const Pose2& probe, HazardMode mode) const {
+  const Hazard& h = impl_->hz.at(i);
+  return mode == HazardMode::Point ? impl_->analytic(h, impl_->point_probe(probe.x, probe.y))
+                                   : impl_->analytic(h, impl_->foot_probe(probe));
+}
+
+double HazardField::footprint_radius() {
+  double r = 0.0;
+  for (const auto& v : car_footprint().vertices) r = std::max(r, std::hypot(v.x, v.y));
+  return r;
+}
+
 }  // namespace usc

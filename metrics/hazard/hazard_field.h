@@ -64,6 +64,11 @@ class HazardField {
   void overlapping(const Pose2& car, HazardMode mode, std::vector<int>& out) const;
   // Signed distance from a point to hazard i alone, through FCL outside and the exact 2D depth inside.
   double signed_distance_to(int i, double x, double y) const;
+  // The exact 2D signed distance of the probe (point or posed footprint) to hazard i: the value
+  // whose sign decides overlap and whose negation is the depth. The cost maps rasterise with it.
+  double signed_distance_2d(int i, const Pose2& probe, HazardMode mode) const;
+  // Bounding radius of the car footprint about the car's pose.
+  static double footprint_radius();
 
  private:
   struct Impl;

@@ -1,0 +1,36 @@
+#pragma once
+// PNG pictures with cairo (docs/cost_maps.md "Pictures"): scenario layouts, cost-map heatmaps with
+// a colour bar and the scene drawn on top, and the ground truth | predicted | difference figure.
+// Every function returns the PNG bytes; the write_* helpers store them with write_file_atomic.
+#include <string>
+
+#include "metrics/colormap.h"
+#include "metrics/cost_map.h"
+#include "metrics/map_metrics.h"
+#include "metrics/scene.h"
+
+namespace usc {
+
+struct HeatmapOptions {
+  std::string title;
+  std::string label;                 // colour-bar caption, e.g. "indicator cost"
+  Colormap cmap = Colormap::Viridis;
+  double vmin = 0.0, vmax = 0.0;     // colour range; vmin == vmax -> the map's own min and max
+  int width = 640;                   // picture width in pixels; the height follows the map's aspect
+};
+
+// A layout: placement square, hazards (every shape), goal, buttons, vases, pillars, gremlins
+// (with their circle), the car. `size` x `size` pixels.
+std::string layout_png(const Scene& scene, const Extents& box, int size, const std::string& title);
+// A heatmap of `g` (infinite cells are drawn grey) with the scene's outlines when `scene` is given.
+std::string heatmap_png(const Grid& g, const Scene* scene, const HeatmapOptions& opt);
+// Ground truth | predicted | difference N(P) - N(T), each with its colour bar, and the metrics.
+std::string comparison_png(const Grid& truth, const Grid& predicted, const MapMetrics& m, const Scene* scene,
+                           int panel_width, const std::string& title);
+
+void write_png(const std::string& path, const std::string& png_bytes);
+
+// Reads width and height from a PNG's IHDR chunk; false when `bytes` is not a PNG.
+bool png_size(const std::string& bytes, int& width, int& height);
+
+}  // namespace usc
