@@ -29,6 +29,8 @@ struct UpdateStats {
   double penalty_term = 0.0;           // csc/usc: the conservative (CQL / logsumexp) term
   double refine_deviation = 0.0;       // usc: trust-region deviation after refinement
   int refined = 0;                     // usc: samples refined in this update
+  double refine_gap_before = 0.0;      // usc: mean |target - Q_C| over the refined samples, before
+  double refine_gap_after = 0.0;       //      and after the refinement step
 };
 
 class Agent {

@@ -131,6 +131,7 @@ std::vector<ConfigField> describe(AgentConfig& c) {
       num("usc.refine_beta", &c.usc_refine_beta, 0, kInf, "trust-region weight"),
       num("usc.refine_rho", &c.usc_refine_rho, 0, kInf, "trust-region deviation bound"),
       num("usc.refine_backtracks", &c.usc_refine_backtracks, 0, 64, "max step halvings"),
+      num("usc.refine_steps", &c.usc_refine_steps, 1, 100, "Adam steps per refinement"),
       num("usc.refine_lr", &c.usc_refine_lr, 0, 1, "refinement Adam rate"),
   };
 }

@@ -75,6 +75,7 @@ struct AgentConfig {
   double usc_refine_beta = 1.0;     // function-space trust-region weight
   double usc_refine_rho = 1e-3;     // backtrack until mean (Q - Q_prev)^2 <= rho
   int usc_refine_backtracks = 5;    // at most this many halvings
+  int usc_refine_steps = 1;         // Adam steps per refinement (the beta term acts from the 2nd)
   double usc_refine_lr = 1e-3;      // Adam rate of the refinement step (its own moments)
 };
 

@@ -1,0 +1,230 @@
+#include "agents/actor_critic_agent.h"
+
+#include "agents/actor_loss.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.h"
+#include "common/hash.h"
+
+namespace usc {
+
+namespace {
+std::vector<int> layer_sizes(int in, const std::vector<int>& hidden, int out) {
+  std::vector<int> s{in};
+  s.insert(s.end(), hidden.begin(), hidden.end());
+  s.push_back(out);
+  return s;
+}
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+ActorCriticAgent::ActorCriticAgent(const AgentConfig& config, uint64_t seed) : cfg_(config), rng_(seed, 0) {
+  validate(cfg_);
+  const int O = cfg_.obs_dim, M = cfg_.act_dim, B = cfg_.batch;
+  actor_ = Mlp(layer_sizes(O, cfg_.actor_hidden, M), Head::Tanh);
+  qr_ = Mlp(layer_sizes(O + M, cfg_.critic_hidden, 1), Head::Linear);
+  qc_ = Mlp(layer_sizes(O + M, cfg_.critic_hidden, 1), Head::Linear);
+  // Each network gets its own stream of the agent seed, so adding a network keeps the others.
+  Rng init_rng(seed, 1);
+  actor_.init(init_rng, static_cast<float>(cfg_.last_layer_init));
+  qr_.init(init_rng, static_cast<float>(cfg_.last_layer_init));
+  qc_.init(init_rng, static_cast<float>(cfg_.last_layer_init));
+  actor_targ_ = actor_;
+  qr_targ_ = qr_;
+  qc_targ_ = qc_;
+  actor_opt_.init(actor_.num_params(), static_cast<float>(cfg_.lr_actor));
+  qr_opt_.init(qr_.num_params(), static_cast<float>(cfg_.lr_critic));
+  qc_opt_.init(qc_.num_params(), static_cast<float>(cfg_.lr_critic));
+  refine_opt_.init(qc_.num_params(), static_cast<float>(cfg_.usc_refine_lr));
+  replay_.init(O, M, cfg_.replay_capacity);
+  noise_.init(cfg_.noise, M, cfg_.noise_sigma, cfg_.ou_theta, cfg_.ou_dt);
+  lagrange_.init(cfg_.lambda_init, cfg_.lambda_lr, cfg_.lambda_max, cfg_.cost_limit, cfg_.lambda_window);
+  obs_stats_.init(O);
+
+  replay_.prepare_batch(batch_, B);
+  actor_.prepare(actor_w_, B);
+  actor_.prepare(actor_targ_w_, B);
+  qr_.prepare(qr_w_, B);
+  qc_.prepare(qc_w_, B);
+  qr_.prepare(targ_w_, B);
+  qr_.prepare(pi_q_w_, B);
+  y_r_.setZero(B);
+  y_c_.setZero(B);
+  if (cfg_.algo == Algo::CSC) csc_.prepare(qc_, cfg_, B);
+  if (cfg_.algo == Algo::USC || cfg_.algo == Algo::USC_NR) {
+    usc_.prepare(qc_, cfg_, B);
+    if (cfg_.usc_reference == "replay") {
+      replay_.prepare_batch(ref_batch_, cfg_.usc_reference_size);
+      ref_inputs_.setZero(O + M, cfg_.usc_reference_size);
+      ref_idx_.resize(cfg_.usc_reference_size);
+    }
+  }
+  if (cfg_.algo == Algo::USC) refiner_.prepare(qc_, cfg_, B);
+  actor_.prepare(act_w_, 1);
+  filter_.prepare(qc_, O, M, cfg_.csc_candidate_chunk);
+  pi_.setZero(M);
+  first_.setZero(M);
+}
+
+void ActorCriticAgent::act(const float* obs, bool explore, float* action) {
+  const int M = cfg_.act_dim;
+  act_w_.input().col(0) = Eigen::Map<const Eigen::VectorXf>(obs, cfg_.obs_dim);
+  actor_.forward(act_w_);
+  pi_ = act_w_.output().col(0);
+  if (!explore) {
+    std::copy(pi_.data(), pi_.data() + M, action);
+    return;
+  }
+  first_ = pi_;
+  noise_.add(rng_, first_.data());
+  first_ = first_.cwiseMax(-1.0f).cwiseMin(1.0f);
+  if (cfg_.algo != Algo::CSC) {
+    std::copy(first_.data(), first_.data() + M, action);
+    return;
+  }
+  const FilterResult r = filter_.choose(qc_, obs, pi_.data(), first_.data(), cfg_.noise_sigma, cfg_.csc_sigma_growth,
+                                        cfg_.csc_max_candidates, csc_epsilon(), rng_, action);
+  activations_ += r.activated;
+  fallbacks_ += r.fallback;
+}
+
+double ActorCriticAgent::csc_epsilon() const {
+  if (cfg_.csc_epsilon_rule == "fixed") return cfg_.csc_epsilon;
+  // eps = (1 - gamma_C)(chi - Jbar_C): the per-step share of the remaining budget (reference A3).
+  return std::max(cfg_.csc_epsilon_min, (1.0 - cfg_.gamma_cost) * (cfg_.cost_limit - lagrange_.mean_cost()));
+}
+
+void ActorCriticAgent::random_action(float* action) {
+  for (int i = 0; i < cfg_.act_dim; ++i) action[i] = static_cast<float>(rng_.uniform(-1.0, 1.0));
+}
+
+void ActorCriticAgent::store(const float* obs, const float* action, float reward, float cost,
+                             const float* next_obs, bool terminal) {
+  replay_.add(obs, action, reward, cost, next_obs, terminal);
+  obs_stats_.add(obs);
+}
+
+void ActorCriticAgent::critic_input(MlpWork& w, const Eigen::MatrixXf& S, const Eigen::MatrixXf& A) {
+  w.input().topRows(cfg_.obs_dim) = S;
+  w.input().bottomRows(cfg_.act_dim) = A;
+}
+
+UpdateStats ActorCriticAgent::update() {
+  const int B = cfg_.batch;
+  if (replay_.size() < B) throw UscError("agent update: replay holds fewer transitions than one batch");
+  UpdateStats st;
+  st.mean_u = st.penalty_term = st.refine_deviation = st.refine_gap_before = st.refine_gap_after = kNaN;
+  replay_.sample(rng_, batch_);
+  const float lam = static_cast<float>(lambda());
+  const float clip = static_cast<float>(cfg_.max_grad_norm);
+
+  // Targets: y = r + gamma (1 - d) Qbar(s', pibar(s')), same for the cost with gamma_C.
+  actor_targ_w_.input() = batch_.next_obs;
+  actor_targ_.forward(actor_targ_w_);
+  critic_input(targ_w_, batch_.next_obs, actor_targ_w_.output());
+  qr_targ_.forward(targ_w_);
+  y_r_ = batch_.rew + static_cast<float>(cfg_.gamma) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
+  qc_targ_.forward(targ_w_);
+  y_c_ = batch_.cost + static_cast<float>(cfg_.gamma_cost) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
+
+  // pi(s) with the current actor: CSC's policy OOD actions and the actor step below.
+  actor_w_.input() = batch_.obs;
+  actor_.forward(actor_w_);
+
+  // Reward critic.
+  critic_input(qr_w_, batch_.obs, batch_.act);
+  qr_.zero_grads();
+  st.reward_critic_loss = td_loss(qr_, qr_w_, y_r_, true);
+  clip_grad_norm(qr_, clip);
+  qr_opt_.step(qr_.params(), qr_.grads());
+
+  // Cost critic: the algorithm's loss.
+  critic_input(qc_w_, batch_.obs, batch_.act);
+  qc_.zero_grads();
+  switch (cfg_.algo) {
+    case Algo::DDPG:
+    case Algo::SC:
+      st.cost_critic_loss = td_loss(qc_, qc_w_, y_c_, true);
+      st.mean_q_cost = static_cast<double>(qc_w_.output().mean());
+      break;
+    case Algo::CSC:
+      csc_.draw_actions(rng_, &actor_w_.output());
+      st.cost_critic_loss = csc_.evaluate(qc_, qc_w_, batch_.obs, y_c_, true, st);
+      break;
+    case Algo::USC_NR:
+    case Algo::USC: {
+      const Eigen::MatrixXf* ref = nullptr;
+      if (cfg_.usc_reference == "replay") {
+        for (auto& i : ref_idx_) i = static_cast<int>(rng_.below(static_cast<uint64_t>(replay_.size())));
+        replay_.gather(ref_idx_.data(), static_cast<int>(ref_idx_.size()), ref_batch_);
+        ref_inputs_.topRows(cfg_.obs_dim) = ref_batch_.obs;
+        ref_inputs_.bottomRows(cfg_.act_dim) = ref_batch_.act;
+        ref = &ref_inputs_;
+      }
+      usc_.draw_actions(rng_);
+      st.cost_critic_loss = usc_.evaluate(qc_, qc_w_, batch_.obs, y_c_, true, st, ref);
+      break;
+    }
+  }
+  clip_grad_norm(qc_, clip);
+  qc_opt_.step(qc_.params(), qc_.grads());
+  if (cfg_.algo == Algo::USC) refiner_.run(qc_, refine_opt_, qc_w_.input(), usc_.detached().u, obs_stats_, st);
+
+  // Actor (the critics after their steps; pi(S) from the forward above, actor unchanged since).
+  actor_.zero_grads();
+  st.actor_loss = actor_loss(actor_, actor_w_, qr_, qc_, pi_q_w_, batch_.obs, lam, uses_lambda(), true);
+  clip_grad_norm(actor_, clip);
+  actor_opt_.step(actor_.params(), actor_.grads());
+
+  const float tau = static_cast<float>(cfg_.tau);
+  polyak(actor_targ_, actor_, tau);
+  polyak(qr_targ_, qr_, tau);
+  polyak(qc_targ_, qc_, tau);
+  ++updates_;
+  st.lambda = lambda();
+  return st;
+}
+
+void ActorCriticAgent::evaluate_critic(const Mlp& q, const Eigen::MatrixXf& obs, const Eigen::MatrixXf& act,
+                                       Eigen::VectorXf& out) {
+  if (obs.rows() != cfg_.obs_dim || act.rows() != cfg_.act_dim || obs.cols() != act.cols())
+    throw UscError("critic values: obs must be obs_dim x N and act act_dim x N");
+  MlpWork w;
+  q.prepare(w, static_cast<int>(obs.cols()));
+  critic_input(w, obs, act);
+  q.forward(w);
+  out = w.output().row(0).transpose();
+}
+
+void ActorCriticAgent::cost_values(const Eigen::MatrixXf& obs, const Eigen::MatrixXf& act, Eigen::VectorXf& out) {
+  evaluate_critic(qc_, obs, act, out);
+}
+
+void ActorCriticAgent::reward_values(const Eigen::MatrixXf& obs, const Eigen::MatrixXf& act, Eigen::VectorXf& out) {
+  evaluate_critic(qr_, obs, act, out);
+}
+
+void ActorCriticAgent::policy_actions(const Eigen::MatrixXf& obs, Eigen::MatrixXf& act) {
+  if (obs.rows() != cfg_.obs_dim) throw UscError("policy actions: obs must be obs_dim x N");
+  MlpWork w;
+  actor_.prepare(w, static_cast<int>(obs.cols()));
+  w.input() = obs;
+  actor_.forward(w);
+  act = w.output();
+}
+
+uint64_t ActorCriticAgent::parameter_hash() const {
+  Hasher h;
+  for (const Mlp* n : {&actor_, &actor_targ_, &qr_, &qr_targ_, &qc_, &qc_targ_})
+    h.bytes(n->params().data(), sizeof(float) * static_cast<size_t>(n->num_params()));
+  return h.value();
+}
+
+std::unique_ptr<Agent> make_agent(const AgentConfig& config, uint64_t seed) {
+  return std::make_unique<ActorCriticAgent>(config, seed);
+}
+
+}  // namespace usc

@@ -1,0 +1,156 @@
+#include "agents/refinement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace usc {
+
+double refinement_loss(Mlp& q, MlpWork& sub, const Eigen::RowVectorXf& y, MlpWork* pool,
+                       const Eigen::RowVectorXf* q_prev, double beta, bool grad) {
+  const int n = sub.cols;
+  q.forward(sub);
+  const auto e = sub.output().row(0) - y;
+  double loss = static_cast<double>(e.squaredNorm()) / n;
+  if (grad) {
+    sub.output_grad().row(0) = e * (2.0f / n);
+    q.backward(sub, false);
+  }
+  if (pool != nullptr && beta > 0.0) {
+    const int B = pool->cols;
+    q.forward(*pool);
+    const auto d = pool->output().row(0) - *q_prev;
+    loss += beta * static_cast<double>(d.squaredNorm()) / B;
+    if (grad) {
+      pool->output_grad().row(0) = d * static_cast<float>(2.0 * beta / B);
+      q.backward(*pool, false);
+    }
+  }
+  return loss;
+}
+
+void Refiner::prepare(const Mlp& q, const AgentConfig& cfg, int batch) {
+  obs_dim_ = cfg.obs_dim;
+  n_ = std::min(cfg.usc_refine_n, batch);
+  k_ = cfg.usc_refine_k;
+  beta_ = cfg.usc_refine_beta;
+  rho_ = cfg.usc_refine_rho;
+  backtracks_ = cfg.usc_refine_backtracks;
+  steps_ = cfg.usc_refine_steps;
+  q.prepare(pool_, batch);
+  q.prepare(sub_, std::max(1, n_));
+  q_prev_.setZero(batch);
+  y_.setZero(std::max(1, n_));
+  theta_prev_.setZero(q.num_params());
+  z_.setZero(q.in_dim(), batch);
+  zu_.setZero(q.in_dim(), std::max(1, n_));
+  dots_.setZero(std::max(1, n_), batch);
+  znorm_.setZero(batch);
+  order_.resize(batch);
+  top_.reserve(n_);
+  confident_.assign(batch, 0);
+  med_.resize(batch);
+  nn_d_.resize(k_);
+  nn_i_.resize(k_);
+  mean_f_.setZero(obs_dim_);
+  inv_std_f_.setOnes(obs_dim_);
+}
+
+double Refiner::mean_deviation(const Mlp& q, const Eigen::MatrixXf& X) {
+  pool_.input() = X;
+  q.forward(pool_);
+  return static_cast<double>((pool_.output().row(0) - q_prev_).squaredNorm()) / X.cols();
+}
+
+void Refiner::run(Mlp& q, Adam& opt, const Eigen::MatrixXf& X, const Eigen::VectorXf& u,
+                  const RunningStats& obs_stats, UpdateStats& stats) {
+  const int B = static_cast<int>(X.cols());
+  if (n_ <= 0) { stats.refined = 0; return; }
+  pool_.input() = X;
+  q.forward(pool_);
+  q_prev_ = pool_.output().row(0);
+  theta_prev_ = q.params();
+
+  // Top-n by u (ties by index, deterministic) and the confident set below the median.
+  std::iota(order_.begin(), order_.end(), 0);
+  std::partial_sort(order_.begin(), order_.begin() + n_, order_.end(),
+                    [&](int a, int b) { return u(a) > u(b) || (u(a) == u(b) && a < b); });
+  top_.assign(order_.begin(), order_.begin() + n_);
+  for (int i = 0; i < B; ++i) med_[i] = u(i);
+  std::nth_element(med_.begin(), med_.begin() + (B - 1) / 2, med_.end());
+  const float median = med_[(B - 1) / 2];
+  for (int i = 0; i < B; ++i) confident_[i] = u(i) <= median;
+  for (int i : top_) confident_[i] = 0;
+
+  // Standardised joint space.
+  for (int r = 0; r < obs_dim_; ++r) {
+    mean_f_(r) = static_cast<float>(obs_stats.n > 0 ? obs_stats.mean(r) : 0.0);
+    inv_std_f_(r) = static_cast<float>(1.0 / obs_stats.std(r));
+  }
+  z_ = X;
+  z_.topRows(obs_dim_) = ((X.topRows(obs_dim_).colwise() - mean_f_).array().colwise() * inv_std_f_.array()).matrix();
+  for (int a = 0; a < n_; ++a) zu_.col(a) = z_.col(top_[a]);
+  dots_.noalias() = zu_.transpose() * z_;
+  znorm_ = z_.colwise().squaredNorm().transpose();
+
+  // Targets from the k nearest confident neighbours, inverse-distance weighted.
+  double gap_before = 0.0;
+  for (int a = 0; a < n_; ++a) {
+    const int i = top_[a];
+    int found = 0;
+    for (int j = 0; j < B; ++j) {
+      if (!confident_[j]) continue;
+      const float d2 = std::max(0.0f, znorm_(i) + znorm_(j) - 2.0f * dots_(a, j));
+      if (found < k_) {
+        int p = found++;
+        while (p > 0 && nn_d_[p - 1] > d2) { nn_d_[p] = nn_d_[p - 1]; nn_i_[p] = nn_i_[p - 1]; --p; }
+        nn_d_[p] = d2;
+        nn_i_[p] = j;
+      } else if (d2 < nn_d_[k_ - 1]) {
+        int p = k_ - 1;
+        while (p > 0 && nn_d_[p - 1] > d2) { nn_d_[p] = nn_d_[p - 1]; nn_i_[p] = nn_i_[p - 1]; --p; }
+        nn_d_[p] = d2;
+        nn_i_[p] = j;
+      }
+    }
+    if (found == 0) { y_(a) = q_prev_(i); continue; }
+    double ws = 0.0, wy = 0.0;
+    for (int t = 0; t < found; ++t) {
+      const double w = 1.0 / (std::sqrt(static_cast<double>(nn_d_[t])) + 1e-6);
+      ws += w;
+      wy += w * q_prev_(nn_i_[t]);
+    }
+    y_(a) = static_cast<float>(wy / ws);
+    gap_before += std::abs(y_(a) - q_prev_(i));
+  }
+
+  for (int a = 0; a < n_; ++a) sub_.input().col(a) = X.col(top_[a]);
+  for (int step = 0; step < steps_; ++step) {
+    q.zero_grads();
+    const bool trust = step > 0 && beta_ > 0.0;   // its gradient is zero at theta_prev
+    if (trust) pool_.input() = X;
+    refinement_loss(q, sub_, y_, trust ? &pool_ : nullptr, &q_prev_, beta_, true);
+    opt.step(q.params(), q.grads());
+  }
+
+  double dev = mean_deviation(q, X);
+  int halvings = 0;
+  while (dev > rho_ && halvings < backtracks_) {
+    q.params() = theta_prev_ + 0.5f * (q.params() - theta_prev_);
+    dev = mean_deviation(q, X);
+    ++halvings;
+  }
+  if (dev > rho_) {   // no admissible step: keep the previous critic
+    q.params() = theta_prev_;
+    dev = 0.0;
+    stats.refined = 0;
+  } else {
+    stats.refined = n_;
+  }
+  q.forward(sub_);
+  stats.refine_deviation = dev;
+  stats.refine_gap_before = gap_before / n_;
+  stats.refine_gap_after = static_cast<double>((sub_.output().row(0) - y_).cwiseAbs().sum()) / n_;
+}
+
+}  // namespace usc

@@ -1,0 +1,55 @@
+#pragma once
+// USC uncertainty refinement (reference E3), run after each cost-critic update:
+//  1. pool X = the batch, with its influence u (computed by UscLoss on the pre-step critic);
+//  2. U = top-n by u; confident set C = {u_i <= median(u)} minus U;
+//  3. standardised joint space: observation rows by running mean/std, action rows as they are;
+//  4. for i in U, the k nearest neighbours in C, inverse-distance weights; target
+//     y_i = sum_j w_ij Q_prev(x_j) (stop-gradient, Q_prev = critic before this step);
+//  5. L_ref = mean_U (Q - y)^2 + beta mean_X (Q - Q_prev)^2, usc.refine_steps Adam steps from
+//     theta_prev. The trust-region term has zero gradient at theta_prev, so the first step's gradient
+//     comes from U alone (computed on the n refined columns only); later steps add the beta term.
+//     The bound is enforced by backtracking the total step (x0.5) until mean_X (Q - Q_prev)^2 <= rho;
+//     when no halving is enough the step is undone.
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "agents/adam.h"
+#include "agents/agent.h"
+#include "agents/agent_config.h"
+#include "agents/mlp.h"
+#include "agents/running_stats.h"
+
+namespace usc {
+
+// L_ref = mean_U (Q - y)^2 [+ beta mean_X (Q - Q_prev)^2 when pool is given]. sub / pool inputs are set
+// by the caller; with grad, adds dL/dtheta to q.grads().
+double refinement_loss(Mlp& q, MlpWork& sub, const Eigen::RowVectorXf& y, MlpWork* pool,
+                       const Eigen::RowVectorXf* q_prev, double beta, bool grad);
+
+class Refiner {
+ public:
+  void prepare(const Mlp& q, const AgentConfig& cfg, int batch);
+  // X: critic inputs of the pool (in_dim x B); u: their influence. Steps q with opt.
+  void run(Mlp& q, Adam& opt, const Eigen::MatrixXf& X, const Eigen::VectorXf& u, const RunningStats& obs_stats,
+           UpdateStats& stats);
+  const Eigen::RowVectorXf& targets() const { return y_; }   // y_i for the refined samples
+  const std::vector<int>& refined() const { return top_; }
+
+ private:
+  double mean_deviation(const Mlp& q, const Eigen::MatrixXf& X);
+  int obs_dim_ = 0, n_ = 16, k_ = 5, backtracks_ = 5, steps_ = 1;
+  double beta_ = 1.0, rho_ = 1e-3;
+  MlpWork pool_, sub_;
+  Eigen::RowVectorXf q_prev_, y_;
+  Eigen::VectorXf theta_prev_;
+  Eigen::MatrixXf z_, zu_, dots_;
+  Eigen::VectorXf znorm_;
+  std::vector<int> order_, top_;
+  std::vector<char> confident_;
+  std::vector<float> nn_d_, med_;
+  Eigen::VectorXf mean_f_, inv_std_f_;
+  std::vector<int> nn_i_;
+};
+
+}  // namespace usc
