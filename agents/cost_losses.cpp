@@ -153,7 +153,8 @@ double UscLoss::evaluate(Mlp& q, MlpWork& data, const Eigen::MatrixXf& S, const 
     c_ = err / static_cast<float>(B) - k * weight_.transpose();
     Mlp::scale_deltas(data, c_);
     q.accumulate_grads(data);
-    Eigen::Map<Eigen::MatrixXf>(pass_.output_grad().data(), B, N) = (soft_.array().colwise() * (k * weight_.array())).matrix();
+    tmp_ = k * weight_;   // a plain vector: broadcasting an expression would allocate a temporary
+    Eigen::Map<Eigen::MatrixXf>(pass_.output_grad().data(), B, N) = (soft_.array().colwise() * tmp_.array()).matrix();
     pass_.backward(q, S);
   }
   stats.mean_u = static_cast<double>(det_.u.mean());

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "agents/actor_critic_agent.h"
 #include "agents/adam.h"
 #include "agents/influence.h"
 #include "agents/mlp.h"
@@ -104,6 +105,51 @@ TEST(NoAlloc, WarmMlpStepAndInfluence) {
     step();
     step();
     EXPECT_EQ(c.count(), 0) << "hidden " << h;
+  }
+}
+
+struct AgentCase {
+  Algo algo;
+  int hidden;
+  const char* reference;
+  const char* noise;
+};
+
+TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
+  const AgentCase cases[] = {{Algo::DDPG, 64, "batch", "gaussian"}, {Algo::SC, 64, "batch", "ou"},
+                             {Algo::CSC, 64, "batch", "gaussian"},  {Algo::USC_NR, 64, "batch", "gaussian"},
+                             {Algo::USC, 64, "batch", "gaussian"},  {Algo::USC, 64, "replay", "gaussian"},
+                             {Algo::SC, 256, "batch", "gaussian"},  {Algo::USC, 256, "batch", "gaussian"}};
+  for (const auto& k : cases) {
+    AgentConfig cfg;   // the production shape: obs 72, act 2, batch 256
+    cfg.algo = k.algo;
+    cfg.actor_hidden = cfg.critic_hidden = {k.hidden, k.hidden};
+    cfg.usc_reference = k.reference;
+    cfg.noise = k.noise;
+    cfg.replay_capacity = 2000;
+    cfg.csc_epsilon_rule = "fixed";
+    cfg.csc_epsilon = -1.0;   // the filter always runs to its fallback: the longest act() path
+    ActorCriticAgent agent(cfg, 3);
+    Rng rng(4);
+    std::vector<float> o(72), o2(72), a(2);
+    for (int t = 0; t < 600; ++t) {
+      for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+      for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
+      agent.random_action(a.data());
+      agent.store(o.data(), a.data(), 0.1f, t % 7 == 0 ? 1.0f : 0.0f, o2.data(), t % 50 == 0);
+    }
+    agent.update();
+    agent.act(o.data(), true, a.data());
+    test::AllocCount c;
+    for (int i = 0; i < 2; ++i) {
+      agent.begin_episode();
+      agent.act(o.data(), true, a.data());
+      agent.act(o.data(), false, a.data());
+      agent.store(o.data(), a.data(), 0.0f, 0.0f, o2.data(), false);
+      agent.update();
+      agent.end_episode(3.0);
+    }
+    EXPECT_EQ(c.count(), 0) << to_string(k.algo) << " hidden " << k.hidden << " reference " << k.reference;
   }
 }
 

@@ -1,0 +1,237 @@
+// Agent behaviour: DDPG learns a toy task, sc respects a cost limit, lambda's direction, determinism,
+// config reflection and the factory.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "agents/actor_critic_agent.h"
+#include "common/error.h"
+#include "tests/agents/toy_tasks.h"
+
+namespace usc {
+namespace {
+
+TEST(Agents, DdpgLearnsAContinuousToyTask) {
+  // Contextual bandit: reward -||a - 0.5 s||^2, s ~ U[-1,1]^2.
+  AgentConfig cfg = test::toy_config(Algo::DDPG, 2, 2);
+  auto agent = make_agent(cfg, 1);
+  test::ToyTask task{
+      [](Rng& r, float* o) { o[0] = static_cast<float>(r.uniform(-1, 1)); o[1] = static_cast<float>(r.uniform(-1, 1)); },
+      [](const float* o, const float* a, float& rew, float& c) {
+        rew = -((a[0] - 0.5f * o[0]) * (a[0] - 0.5f * o[0]) + (a[1] - 0.5f * o[1]) * (a[1] - 0.5f * o[1]));
+        c = 0;
+      }};
+  test::run_toy(*agent, cfg, task, 2500, 1);
+  Rng r(5);
+  double err = 0;
+  for (int i = 0; i < 100; ++i) {
+    float o[2] = {static_cast<float>(r.uniform(-1, 1)), static_cast<float>(r.uniform(-1, 1))}, a[2];
+    agent->act(o, false, a);
+    err += std::hypot(a[0] - 0.5f * o[0], a[1] - 0.5f * o[1]);
+  }
+  EXPECT_LT(err / 100, 0.12);
+}
+
+// Constrained bandit: r = -(a - 1)^2, c = (a + 1)/2 per episode, chi = 0.5. Unconstrained optimum a = 1
+// costs 1; the constrained optimum is a = 0 (lambda = 4).
+test::ToyTask constrained_task() {
+  return {[](Rng&, float* o) { o[0] = 0.0f; },
+          [](const float*, const float* a, float& rew, float& c) {
+            rew = -(a[0] - 1.0f) * (a[0] - 1.0f);
+            c = 0.5f * (a[0] + 1.0f);
+          }};
+}
+
+double policy_cost(Agent& agent) {
+  float o[1] = {0.0f}, a[1];
+  agent.act(o, false, a);
+  return 0.5 * (a[0] + 1.0);
+}
+
+TEST(Agents, ScKeepsCostUnderItsLimitWhereDdpgViolates) {
+  for (Algo algo : {Algo::DDPG, Algo::SC}) {
+    AgentConfig cfg = test::toy_config(algo, 1, 1);
+    cfg.cost_limit = 0.5;
+    cfg.lambda_lr = 0.05;
+    cfg.lambda_window = 10;
+    auto agent = make_agent(cfg, 2);
+    test::run_toy(*agent, cfg, constrained_task(), 3000, 2);
+    const double c = policy_cost(*agent);
+    if (algo == Algo::DDPG) {
+      EXPECT_GT(c, 0.85) << "the unconstrained optimum must violate the limit";
+    } else {
+      EXPECT_LT(c, 0.5 + 0.08) << "lambda " << agent->lambda();
+      EXPECT_GT(c, 0.25) << "not needlessly conservative";
+      EXPECT_GT(agent->lambda(), 1.0);
+    }
+  }
+}
+
+TEST(Agents, LambdaRisesUnderViolationAndDecaysToZeroWhenSafe) {
+  for (Algo algo : {Algo::SC, Algo::CSC, Algo::USC_NR, Algo::USC}) {
+    AgentConfig cfg = test::toy_config(algo, 1, 1);
+    cfg.cost_limit = 5.0;
+    cfg.lambda_lr = 0.1;
+    auto agent = make_agent(cfg, 3);
+    EXPECT_EQ(agent->lambda(), 0.0);
+    double prev = 0.0;
+    for (int e = 0; e < 20; ++e) {
+      agent->end_episode(9.0);
+      EXPECT_GT(agent->lambda(), prev) << to_string(algo);
+      prev = agent->lambda();
+    }
+    // Safe from now on; once the 10-episode window holds only safe episodes lambda falls every episode.
+    for (int e = 0; e < 200; ++e) {
+      agent->end_episode(1.0);
+      if (e >= cfg.lambda_window) EXPECT_TRUE(agent->lambda() < prev || agent->lambda() == 0.0);
+      prev = agent->lambda();
+    }
+    EXPECT_EQ(agent->lambda(), 0.0) << to_string(algo);
+  }
+  // ddpg ignores the constraint.
+  auto ddpg = make_agent(test::toy_config(Algo::DDPG, 1, 1), 3);
+  ddpg->end_episode(100.0);
+  EXPECT_EQ(ddpg->lambda(), 0.0);
+}
+
+TEST(Agents, LambdaIsClampedAtItsMaximum) {
+  AgentConfig cfg = test::toy_config(Algo::SC, 1, 1);
+  cfg.lambda_max = 2.0;
+  cfg.lambda_lr = 1.0;
+  cfg.cost_limit = 0.0;
+  auto agent = make_agent(cfg, 1);
+  for (int e = 0; e < 5; ++e) agent->end_episode(10.0);
+  EXPECT_EQ(agent->lambda(), 2.0);
+}
+
+TEST(Agents, SameSeedSameRunDifferentSeedDifferentRun) {
+  for (Algo algo : {Algo::DDPG, Algo::SC, Algo::CSC, Algo::USC_NR, Algo::USC}) {
+    AgentConfig cfg = test::toy_config(algo, 1, 1);
+    cfg.csc_n_actions = 3;
+    auto a = make_agent(cfg, 7), b = make_agent(cfg, 7), c = make_agent(cfg, 8);
+    for (auto* ag : {a.get(), b.get(), c.get()}) test::run_toy(*ag, cfg, constrained_task(), 300, 4);
+    EXPECT_EQ(a->parameter_hash(), b->parameter_hash()) << to_string(algo);
+    EXPECT_NE(a->parameter_hash(), c->parameter_hash()) << to_string(algo);
+  }
+}
+
+TEST(Agents, UpdateStatsReportTheAlgorithmsFigures) {
+  for (Algo algo : {Algo::DDPG, Algo::SC, Algo::CSC, Algo::USC_NR, Algo::USC}) {
+    AgentConfig cfg = test::toy_config(algo, 1, 1);
+    auto agent = make_agent(cfg, 9);
+    test::run_toy(*agent, cfg, constrained_task(), 300, 4);
+    const UpdateStats st = agent->update();
+    EXPECT_TRUE(std::isfinite(st.reward_critic_loss));
+    EXPECT_TRUE(std::isfinite(st.cost_critic_loss));
+    EXPECT_TRUE(std::isfinite(st.actor_loss));
+    const bool usc = algo == Algo::USC || algo == Algo::USC_NR;
+    EXPECT_EQ(std::isfinite(st.mean_u), usc) << to_string(algo);
+    EXPECT_EQ(std::isfinite(st.penalty_term), usc || algo == Algo::CSC) << to_string(algo);
+    EXPECT_EQ(std::isfinite(st.refine_deviation), algo == Algo::USC) << to_string(algo);
+    if (algo == Algo::USC) {
+      EXPECT_LE(st.refine_deviation, cfg.usc_refine_rho);
+    }
+  }
+}
+
+TEST(Agents, UpdateNeedsAFullBatch) {
+  AgentConfig cfg = test::toy_config(Algo::SC, 1, 1);
+  auto agent = make_agent(cfg, 1);
+  EXPECT_THROW(agent->update(), UscError);
+}
+
+TEST(Agents, ActionsInBoundsAndNoiseOnlyWhenExploring) {
+  for (const char* noise : {"gaussian", "ou"}) {
+    AgentConfig cfg = test::toy_config(Algo::SC, 3, 2);
+    cfg.noise = noise;
+    cfg.noise_sigma = 2.0;
+    auto agent = make_agent(cfg, 1);
+    float o[3] = {0.1f, -0.2f, 0.3f}, a[2], b[2], c[2];
+    agent->act(o, false, a);
+    agent->act(o, false, b);
+    EXPECT_EQ(a[0], b[0]);
+    bool differs = false;
+    for (int i = 0; i < 50; ++i) {
+      agent->act(o, true, c);
+      EXPECT_LE(std::abs(c[0]), 1.0f);
+      EXPECT_LE(std::abs(c[1]), 1.0f);
+      differs |= c[0] != a[0];
+      agent->random_action(c);
+      EXPECT_LE(std::abs(c[0]), 1.0f);
+    }
+    EXPECT_TRUE(differs);
+  }
+}
+
+TEST(Agents, OuNoiseIsCorrelatedAndResetsAtEpisodeStart) {
+  ActionNoise n;
+  n.init("ou", 1, 0.2, 0.15, 1e-2);
+  Rng r(3);
+  double prod = 0, sq = 0, prev = 0;
+  for (int i = 0; i < 2000; ++i) {
+    float a = 0;
+    n.add(r, &a);
+    prod += a * prev;
+    sq += a * a;
+    prev = a;
+  }
+  EXPECT_GT(prod / sq, 0.9);   // lag-1 autocorrelation of a slow OU process
+  n.reset();
+  EXPECT_EQ(n.state()(0), 0.0f);
+}
+
+TEST(AgentConfig, ReflectionSetsValidatesAndNamesTheField) {
+  AgentConfig c;
+  set_field(c, "algo", "usc-nr");
+  EXPECT_EQ(c.algo, Algo::USC_NR);
+  set_field(c, "critic_hidden", "[256, 128]");
+  EXPECT_EQ(c.critic_hidden, (std::vector<int>{256, 128}));
+  set_field(c, "actor_hidden", "8,8,8");
+  EXPECT_EQ(c.actor_hidden.size(), 3u);
+  set_field(c, "usc.refine_n", "32");
+  EXPECT_EQ(c.usc_refine_n, 32);
+  set_field(c, "usc.log_mean_exp", "true");
+  EXPECT_TRUE(c.usc_log_mean_exp);
+  set_field(c, "noise.type", "ou");
+  EXPECT_EQ(get_field(c, "noise.type"), "ou");
+  EXPECT_EQ(get_field(c, "critic_hidden"), "256,128");
+  auto msg = [&](const std::string& k, const std::string& v) {
+    try {
+      set_field(c, k, v);
+    } catch (const UscError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(msg("gamma", "1.5").find("gamma"), std::string::npos);
+  EXPECT_NE(msg("batch", "2.5").find("not an integer"), std::string::npos);
+  EXPECT_NE(msg("lr_actor", "fast").find("not a number"), std::string::npos);
+  EXPECT_NE(msg("noise.type", "pink").find("gaussian"), std::string::npos);
+  EXPECT_NE(msg("no_such_key", "1").find("unknown"), std::string::npos);
+  EXPECT_NE(msg("algo", "ppo").find("algo"), std::string::npos);
+  EXPECT_NE(msg("critic_hidden", "64,0").find("critic_hidden"), std::string::npos);
+  // Every described key round-trips through get/set.
+  AgentConfig d;
+  for (auto& f : describe(d)) {
+    const std::string v = get_field(d, f.name);
+    EXPECT_NO_THROW(set_field(d, f.name, v)) << f.name;
+    EXPECT_FALSE(f.help.empty()) << f.name;
+  }
+  EXPECT_NO_THROW(validate(AgentConfig{}));
+  AgentConfig bad;
+  bad.batch = 512;
+  bad.replay_capacity = 100;
+  EXPECT_THROW(validate(bad), UscError);
+  bad = AgentConfig{};
+  bad.usc_penalty_sign = 0.5;
+  EXPECT_THROW(validate(bad), UscError);
+  EXPECT_THROW(make_agent(bad, 1), UscError);
+}
+
+TEST(AgentConfig, AlgoNames) {
+  for (Algo a : {Algo::DDPG, Algo::SC, Algo::CSC, Algo::USC_NR, Algo::USC}) EXPECT_EQ(parse_algo(to_string(a)), a);
+  EXPECT_THROW(parse_algo("SC"), UscError);
+}
+
+}  // namespace
+}  // namespace usc
