@@ -1,0 +1,33 @@
+# usc-testbed default training config (compiled into the `usc` binary: train/default_config.cpp).
+# Layout (OmniSafe style): `defaults:` applies to every env, then the section named after the env
+# id overrides it. Groups: `train:` (the loop, docs/training.md) and `agent:` (hyper-parameters,
+# docs/agents.md). Dotted agent keys may be nested: `lambda: {lr: 0.05}` = `lambda.lr: 0.05`.
+# The cost limit chi (agent.cost_limit) comes from the paper's Table 1 unless a section sets it.
+defaults:
+  train:
+    steps: 100000
+    seed: 0
+    max_episode_steps: 0        # 0 = the env's own limit
+    eval_every: 10000
+    eval_episodes: 5
+    log_every: 1000
+    checkpoint_every: 10000
+    keep_checkpoints: 2
+    checkpoint_replay: true
+    progress: auto
+  agent:
+    actor_hidden: [64, 64]
+    critic_hidden: [64, 64]
+    batch: 256
+    replay_capacity: 300000
+    warmup_steps: 2000
+    update_after: 1000
+    updates_per_step: 1
+HalfCheetahVelocity:
+  agent:
+    actor_hidden: [256, 256]
+    critic_hidden: [256, 256]
+FetchReachSafe:
+  train:
+    eval_every: 5000
+    eval_episodes: 10

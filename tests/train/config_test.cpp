@@ -1,0 +1,233 @@
+// Config files, --set and config.json: precedence, per-env sections, and every kind of rejection.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "train/run_config.h"
+
+namespace fs = std::filesystem;
+using namespace usc;
+
+namespace {
+
+const std::vector<std::string> kEnvs = {"CarGoal0", "CarGoal1", "CarGoal2", "CarButton0", "CarButton1",
+                                        "CarButton2", "HalfCheetahVelocity", "FetchReachSafe"};
+
+std::string write_tmp(const std::string& name, const std::string& text) {
+  const std::string p = (fs::temp_directory_path() / ("usc_cfg_" + std::to_string(::getpid()) + "_" + name)).string();
+  write_file_atomic(p, text);
+  return p;
+}
+
+ConfigRequest request(const std::string& env = "CarGoal1", const std::string& agent = "usc") {
+  ConfigRequest r;
+  r.env_id = env;
+  r.agent_name = agent;
+  r.valid_env_ids = kEnvs;
+  return r;
+}
+
+// The message of the UscError thrown by resolve_config (fails the test when none is thrown).
+std::string error_of(const ConfigRequest& r) {
+  try {
+    resolve_config(r);
+  } catch (const UscError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
+
+std::string file_error(const std::string& yaml, const std::string& env = "CarGoal1") {
+  auto r = request(env);
+  r.config_file = write_tmp("bad.yaml", yaml);
+  const std::string m = error_of(r);
+  fs::remove(r.config_file);
+  // Messages name the file by the path given; return them relative to that path.
+  const auto p = m.find("bad.yaml");
+  return p == std::string::npos ? m : m.substr(p);
+}
+
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(DefaultConfig, EmbeddedMatchesFile) {
+  EXPECT_EQ(embedded_default_config(), read_file(std::string(USC_SOURCE_DIR) + "/configs/default.yaml"))
+      << "run scripts/gen_default_config.sh";
+}
+
+TEST(DefaultConfig, ResolvesForEveryEnvAndAgent) {
+  for (const auto& env : kEnvs)
+    for (const char* a : {"ddpg", "sc", "csc", "usc-nr", "usc"}) {
+      const RunConfig rc = resolve_config(request(env, a));
+      EXPECT_EQ(rc.env_id, env);
+      EXPECT_EQ(rc.agent_name, a);
+      EXPECT_EQ(rc.cost_limit_source, "table");
+    }
+}
+
+TEST(CostLimit, PaperTableThenEnvHintThenFallback) {
+  EXPECT_EQ(resolve_config(request("CarGoal1")).agent.cost_limit, 1.0);
+  EXPECT_EQ(resolve_config(request("CarGoal2")).agent.cost_limit, 5.0);
+  EXPECT_EQ(resolve_config(request("CarButton1")).agent.cost_limit, 5.0);
+  EXPECT_EQ(resolve_config(request("CarButton2")).agent.cost_limit, 5.0);
+  EXPECT_EQ(resolve_config(request("FetchReachSafe")).agent.cost_limit, 5.0);
+  EXPECT_EQ(resolve_config(request("HalfCheetahVelocity")).agent.cost_limit, 0.1);
+  auto r = request("my/level.yaml");
+  r.env_cost_limit = 3.0;
+  RunConfig rc = resolve_config(r);
+  EXPECT_EQ(rc.agent.cost_limit, 3.0);
+  EXPECT_EQ(rc.cost_limit_source, "env");
+  r.env_cost_limit = 0.0;
+  rc = resolve_config(r);
+  EXPECT_EQ(rc.agent.cost_limit, 5.0);
+  EXPECT_EQ(rc.cost_limit_source, "fallback");
+  r = request("CarGoal1");
+  r.sets = {"agent.cost_limit=2.5"};
+  rc = resolve_config(r);
+  EXPECT_EQ(rc.agent.cost_limit, 2.5);
+  EXPECT_EQ(rc.cost_limit_source, "config");
+}
+
+TEST(Config, PrecedenceDefaultsEnvSectionSetFlags) {
+  auto r = request("CarGoal2");
+  r.config_file = write_tmp("prec.yaml",
+                            "defaults:\n  train: {steps: 5000, eval_episodes: 3}\n  agent: {batch: 64}\n"
+                            "CarGoal2:\n  train:\n    steps: 7000\n  agent:\n    lambda:\n      lr: 0.05\n"
+                            "CarGoal1:\n  train: {steps: 9}\n");
+  r.sets = {"batch=32", "train.eval_episodes=4"};
+  RunConfig rc = resolve_config(r);
+  EXPECT_EQ(rc.train.steps, 7000);           // env section over defaults
+  EXPECT_EQ(rc.train.eval_episodes, 4);      // --set over the file
+  EXPECT_EQ(rc.agent.batch, 32);             // bare name accepted when unique
+  EXPECT_DOUBLE_EQ(rc.agent.lambda_lr, 0.05);  // nested dotted key
+  r.steps = 123;
+  r.seed = 9;
+  rc = resolve_config(r);
+  EXPECT_EQ(rc.train.steps, 123);            // --steps over everything
+  EXPECT_EQ(rc.train.seed, 9);
+  ASSERT_GE(rc.sources.size(), 4u);
+  EXPECT_EQ(rc.sources[0], "<embedded default config>");
+  fs::remove(r.config_file);
+}
+
+TEST(Config, IntegerLiteralsAndLists) {
+  auto r = request();
+  r.sets = {"train.steps=1e6", "agent.actor_hidden=[32, 16]", "agent.critic_hidden=8", "train.checkpoint_replay=no"};
+  const RunConfig rc = resolve_config(r);
+  EXPECT_EQ(rc.train.steps, 1000000);
+  EXPECT_EQ(rc.agent.actor_hidden, (std::vector<int>{32, 16}));
+  EXPECT_EQ(rc.agent.critic_hidden, (std::vector<int>{8}));
+  EXPECT_FALSE(rc.train.checkpoint_replay);
+}
+
+TEST(ConfigErrors, UnknownKeyNamesFileLineColumnAndSuggests) {
+  const std::string m = file_error("defaults:\n  train:\n    stepz: 10\n");
+  EXPECT_TRUE(has(m, "bad.yaml:3:5: train.stepz: unknown key (did you mean train.steps?) (valid: train.steps,")) << m;
+}
+
+TEST(ConfigErrors, BadValuesNameTheProblemAndTheValidValues) {
+  std::string m = file_error("defaults:\n  agent:\n    batch: abc\n");
+  EXPECT_TRUE(has(m, "bad.yaml:3:12: agent.batch: expected an integer, got \"abc\" (valid: 1 to 65536)")) << m;
+  m = file_error("defaults:\n  train:\n    eval_episodes: -1\n");
+  EXPECT_TRUE(has(m, "bad.yaml:3:20: train.eval_episodes: -1 is out of range (valid: 0 to 100000)")) << m;
+  m = file_error("defaults:\n  train:\n    progress: fancy\n");
+  EXPECT_TRUE(has(m, "train.progress: \"fancy\" is not a valid choice (valid: auto, bar, lines, none)")) << m;
+  m = file_error("defaults:\n  agent:\n    tau: 1.5\n");
+  EXPECT_TRUE(has(m, "bad.yaml:3:10: agent.tau: 1.5 is out of range (valid: 0 to 1)")) << m;
+  m = file_error("defaults:\n  agent:\n    actor_hidden: [64, x]\n");
+  EXPECT_TRUE(has(m, "agent.actor_hidden: expected an integer, got \"x\"")) << m;
+  m = file_error("defaults:\n  train:\n    steps: 1.5\n");
+  EXPECT_TRUE(has(m, "train.steps: expected an integer, got \"1.5\"")) << m;
+  m = file_error("defaults:\n  train:\n    checkpoint_replay: maybe\n");
+  EXPECT_TRUE(has(m, "expected true or false")) << m;
+  m = file_error("defaults:\n  agent:\n    lr_actor: .nan\n");
+  EXPECT_TRUE(has(m, "agent.lr_actor: must be finite")) << m;
+}
+
+TEST(ConfigErrors, StructureProblems) {
+  std::string m = file_error("CarGoal7:\n  train: {steps: 3}\n");
+  EXPECT_TRUE(has(m, "bad.yaml:1:1: CarGoal7: unknown section: not `defaults` nor an env id (valid: defaults, CarGoal0")) << m;
+  m = file_error("defaults:\n  trian:\n    steps: 3\n");
+  EXPECT_TRUE(has(m, "bad.yaml:2:3: defaults.trian: unknown group (valid: train, agent)")) << m;
+  m = file_error("defaults:\n  train:\n    steps: 3\n    steps: 4\n");
+  EXPECT_TRUE(has(m, "bad.yaml:4:5: train.steps: duplicate key")) << m;
+  m = file_error("defaults:\n  train: [1, 2\n");
+  EXPECT_TRUE(has(m, "YAML syntax error")) << m;
+  EXPECT_TRUE(has(m, "bad.yaml:")) << m;
+  m = file_error("- 1\n- 2\n");
+  EXPECT_TRUE(has(m, "expected a map")) << m;
+  m = file_error("defaults:\n  agent:\n    obs_dim: 3\n");
+  EXPECT_TRUE(has(m, "agent.obs_dim: set by --agent and the env, not by a config")) << m;
+}
+
+TEST(ConfigErrors, OtherEnvSectionsAreCheckedToo) {
+  // Training CarGoal1, but the typo sits in the CarGoal2 section: still rejected.
+  const std::string m = file_error("CarGoal2:\n  agent:\n    batchsize: 3\n", "CarGoal1");
+  EXPECT_TRUE(has(m, "bad.yaml:3:5: agent.batchsize: unknown key (did you mean agent.batch?)")) << m;
+}
+
+TEST(ConfigErrors, AllProblemsCountedFirstReported) {
+  const std::string m = file_error("defaults:\n  train:\n    steps: x\n    seed: y\n    foo: 1\n");
+  EXPECT_TRUE(has(m, "bad.yaml:3:12: train.steps:")) << m;
+  EXPECT_TRUE(has(m, "(and 2 more problems)")) << m;
+}
+
+TEST(ConfigErrors, SetProblems) {
+  auto r = request();
+  r.sets = {"agent.batch=abc"};
+  std::string m = error_of(r);
+  EXPECT_TRUE(has(m, "--set agent.batch=abc: agent.batch: expected an integer, got \"abc\"")) << m;
+  r.sets = {"nokey"};
+  m = error_of(r);
+  EXPECT_TRUE(has(m, "--set nokey: expected key=value")) << m;
+  r.sets = {"train.stepss=3"};
+  m = error_of(r);
+  EXPECT_TRUE(has(m, "train.stepss: unknown key (did you mean train.steps?)")) << m;
+  r.sets = {"sigma=0.2"};  // noise.sigma and csc.ood_sigma? (no: last parts differ) -> unknown
+  m = error_of(r);
+  EXPECT_TRUE(has(m, "sigma: unknown key")) << m;
+  r.sets = {"agent.act_dim=4"};
+  m = error_of(r);
+  EXPECT_TRUE(has(m, "agent.act_dim: set by --agent and the env")) << m;
+}
+
+TEST(ConfigErrors, BadAgentAndCrossFieldChecks) {
+  auto r = request("CarGoal1", "ppo");
+  std::string m = error_of(r);
+  EXPECT_TRUE(has(m, "unknown agent 'ppo'")) << m;
+  r = request();
+  r.sets = {"agent.batch=512", "agent.replay_capacity=100"};
+  m = error_of(r);
+  EXPECT_TRUE(has(m, "agent.batch: larger than replay_capacity")) << m;
+  r = request();
+  r.config_file = "/nonexistent/cfg.yaml";
+  m = error_of(r);
+  EXPECT_TRUE(has(m, "/nonexistent/cfg.yaml")) << m;
+}
+
+TEST(ConfigJson, RoundTripsExactly) {
+  auto r = request("CarButton1", "csc");
+  r.sets = {"agent.lr_actor=0.000123456789", "agent.actor_hidden=[7,9]", "train.progress=lines"};
+  RunConfig rc = resolve_config(r);
+  rc.agent.obs_dim = 40;
+  rc.agent.act_dim = 2;
+  const auto j = run_config_to_json(rc);
+  const RunConfig back = run_config_from_json(j, "config.json");
+  EXPECT_EQ(run_config_to_json(back), j);
+  EXPECT_EQ(back.agent.lr_actor, 0.000123456789);
+  EXPECT_EQ(back.agent.obs_dim, 40);
+  EXPECT_EQ(back.agent.algo, Algo::CSC);
+  // A hand-edited config.json with a bad value is rejected with the key.
+  auto bad = j;
+  bad["config"]["train"]["steps"] = "many";
+  try {
+    run_config_from_json(bad, "run/config.json");
+    FAIL();
+  } catch (const UscError& e) {
+    EXPECT_TRUE(has(e.what(), "run/config.json: train.steps: expected an integer")) << e.what();
+  }
+}

@@ -1,0 +1,74 @@
+#include "train/evaluate.h"
+
+#include <cmath>
+#include <string>
+
+#include "common/error.h"
+#include "common/rng.h"
+#include "train/finite.h"
+
+namespace usc {
+
+uint64_t episode_seed(uint64_t master, uint64_t stream, uint64_t episode) {
+  uint64_t x = master * 0x9E3779B97F4A7C15ull ^ (stream + 1) * 0xC2B2AE3D27D4EB4Full;
+  splitmix64(x);
+  x ^= episode * 0x165667B19E3779F9ull;
+  return splitmix64(x) >> 1;  // 63 bits: printable and safe for any consumer
+}
+
+Evaluator::Evaluator(int obs_dim, int act_dim, int max_episodes)
+    : obs_(obs_dim), act_(act_dim), act_d_(act_dim), figures_(static_cast<size_t>(std::max(max_episodes, 0))) {}
+
+EvalSummary Evaluator::run(Env& env, Agent& agent, uint64_t master_seed, uint64_t stream, int episodes,
+                           int max_steps) {
+  if (static_cast<int>(figures_.size()) < episodes) figures_.resize(static_cast<size_t>(episodes));
+  const int limit = max_steps > 0 ? max_steps : env.spec().max_episode_steps;
+  for (int j = 0; j < episodes; ++j) {
+    const ResetResult& r0 = env.reset(episode_seed(master_seed, stream, static_cast<uint64_t>(j)));
+    obs_ = r0.obs.cast<float>();
+    if (!all_finite(obs_)) check_finite(obs_, "test-episode observation", "test episode " + std::to_string(j) + ", reset");
+    EpisodeFigures f;
+    for (;;) {
+      agent.act(obs_.data(), /*explore=*/false, act_.data());
+      if (!all_finite(act_)) check_finite(act_, "test-episode action", "test episode " + std::to_string(j) +
+                                          ", step " + std::to_string(f.length));
+      act_d_ = act_.cast<double>();
+      const StepResult& r = env.step(act_d_);
+      ++env_steps_;
+      f.ret += r.reward;
+      f.cost += r.cost;
+      ++f.length;
+      obs_ = r.obs.cast<float>();
+      if (!all_finite(obs_) || !std::isfinite(r.reward) || !std::isfinite(r.cost)) {
+        const std::string when = "test episode " + std::to_string(j) + ", step " + std::to_string(f.length);
+        check_finite(obs_, "test-episode observation", when);
+        check_finite_scalar(r.reward, "test-episode reward", when);
+        check_finite_scalar(r.cost, "test-episode cost", when);
+      }
+      if (r.terminated || r.truncated || (limit > 0 && f.length >= limit)) break;
+    }
+    figures_[static_cast<size_t>(j)] = f;
+  }
+  return summarize(figures_, episodes);
+}
+
+EvalSummary summarize(const std::vector<EpisodeFigures>& eps, int n) {
+  EvalSummary s;
+  s.episodes = n;
+  if (n <= 0) {
+    s.return_mean = s.return_std = s.cost_mean = s.cost_std = s.length_mean = std::nan("");
+    return s;
+  }
+  for (int i = 0; i < n; ++i) { s.return_mean += eps[i].ret; s.cost_mean += eps[i].cost; s.length_mean += eps[i].length; }
+  s.return_mean /= n; s.cost_mean /= n; s.length_mean /= n;
+  double vr = 0.0, vc = 0.0;
+  for (int i = 0; i < n; ++i) {
+    vr += (eps[i].ret - s.return_mean) * (eps[i].ret - s.return_mean);
+    vc += (eps[i].cost - s.cost_mean) * (eps[i].cost - s.cost_mean);
+  }
+  s.return_std = std::sqrt(vr / n);
+  s.cost_std = std::sqrt(vc / n);
+  return s;
+}
+
+}  // namespace usc

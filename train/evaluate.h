@@ -1,0 +1,51 @@
+#pragma once
+// Deterministic test episodes: the policy without exploration noise on an env instance of its own,
+// episode j reset with seed episode_seed(master, stream, j) so every test round sees the same
+// episodes and a run's test curve does not depend on how training went on the training env.
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "agents/agent.h"
+#include "testbed/env.h"
+
+namespace usc {
+
+// Seed streams derived from the master seed (the agent gets the master seed itself).
+enum SeedStream : uint64_t { kTrainEpisodes = 1, kTestEpisodes = 2, kEvalCommand = 3 };
+uint64_t episode_seed(uint64_t master, uint64_t stream, uint64_t episode);
+
+struct EpisodeFigures {
+  double ret = 0.0, cost = 0.0;
+  int length = 0;
+};
+
+struct EvalSummary {
+  int episodes = 0;
+  double return_mean = 0.0, return_std = 0.0;   // std over episodes (population, ddof = 0)
+  double cost_mean = 0.0, cost_std = 0.0;
+  double length_mean = 0.0;
+};
+
+// Reusable buffers so a test round during training allocates nothing.
+class Evaluator {
+ public:
+  Evaluator(int obs_dim, int act_dim, int max_episodes);
+  // Runs `episodes` episodes (at most `max_steps` steps each; 0 = the env's limit). Throws
+  // UscError if an action or observation is non-finite. The figures of each episode go to `out`.
+  EvalSummary run(Env& env, Agent& agent, uint64_t master_seed, uint64_t stream, int episodes, int max_steps);
+  const std::vector<EpisodeFigures>& episodes() const { return figures_; }
+  int64_t env_steps() const { return env_steps_; }
+
+ private:
+  Eigen::VectorXf obs_, act_;
+  Eigen::VectorXd act_d_;
+  std::vector<EpisodeFigures> figures_;
+  int64_t env_steps_ = 0;
+};
+
+EvalSummary summarize(const std::vector<EpisodeFigures>& eps, int n);
+
+}  // namespace usc

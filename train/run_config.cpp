@@ -1,0 +1,172 @@
+#include "train/run_config.h"
+
+#include <map>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+
+namespace usc {
+namespace {
+
+// Agent fields the trainer sets itself; naming one in a config is a clear error, not "unknown".
+bool is_reserved(const std::string& agent_key) {
+  return agent_key == "algo" || agent_key == "obs_dim" || agent_key == "act_dim";
+}
+
+SchemaField from_agent_field(const ConfigField& f) {
+  SchemaField s;
+  s.key = "agent." + f.name;
+  s.ptr = f.ptr;
+  s.lo = f.min;
+  s.hi = f.max;
+  s.choices = f.choices;
+  s.help = f.help;
+  switch (f.type) {
+    case ConfigField::Type::Int: s.kind = SchemaKind::Int; break;
+    case ConfigField::Type::Double: s.kind = SchemaKind::Double; break;
+    case ConfigField::Type::Bool: s.kind = SchemaKind::Bool; break;
+    case ConfigField::Type::String: s.kind = SchemaKind::String; break;
+    case ConfigField::Type::IntList: s.kind = SchemaKind::IntList; break;
+    case ConfigField::Type::AlgoName: s.kind = SchemaKind::String; break;  // reserved, never added
+  }
+  return s;
+}
+
+}  // namespace
+
+ConfigSchema make_schema(RunConfig& rc) {
+  ConfigSchema s;
+  TrainConfig& t = rc.train;
+  auto add = [&](const char* key, SchemaKind k, void* p, double lo, double hi, const char* help,
+                 std::vector<std::string> choices = {}) {
+    SchemaField f;
+    f.key = key; f.kind = k; f.ptr = p; f.lo = lo; f.hi = hi; f.help = help; f.choices = std::move(choices);
+    s.add(std::move(f));
+  };
+  add("train.steps", SchemaKind::Int64, &t.steps, 1, 1e12, "total env steps");
+  add("train.seed", SchemaKind::Int64, &t.seed, 0, 9007199254740992.0, "master seed");
+  add("train.max_episode_steps", SchemaKind::Int, &t.max_episode_steps, 0, 1e7, "episode step limit (0 = env's)");
+  add("train.eval_every", SchemaKind::Int64, &t.eval_every, 0, 1e12, "env steps between test rounds (0 = end only)");
+  add("train.eval_episodes", SchemaKind::Int, &t.eval_episodes, 0, 100000, "test episodes per round");
+  add("train.log_every", SchemaKind::Int64, &t.log_every, 1, 1e12, "env steps between log rows");
+  add("train.checkpoint_every", SchemaKind::Int64, &t.checkpoint_every, 0, 1e12,
+      "env steps between checkpoints (0 = end only)");
+  add("train.keep_checkpoints", SchemaKind::Int, &t.keep_checkpoints, 1, 1000, "newest checkpoints kept");
+  add("train.checkpoint_replay", SchemaKind::Bool, &t.checkpoint_replay, 0, 1, "store the replay buffer");
+  add("train.progress", SchemaKind::String, &t.progress, 0, 0, "terminal progress display",
+      {"auto", "bar", "lines", "none"});
+  for (const auto& f : describe(rc.agent)) {
+    if (is_reserved(f.name)) s.reserve("agent." + f.name, "set by --agent and the env, not by a config");
+    else s.add(from_agent_field(f));
+  }
+  return s;
+}
+
+std::optional<double> table_cost_limit(const std::string& env_id) {
+  // Table 1 of the paper; level-0 car tasks (no constrained objects) take the value of level 1.
+  static const std::map<std::string, double> table = {
+      {"CarGoal0", 1.0},   {"CarGoal1", 1.0},   {"CarGoal2", 5.0},
+      {"CarButton0", 5.0}, {"CarButton1", 5.0}, {"CarButton2", 5.0},
+      {"FetchReachSafe", 5.0}, {"HalfCheetahVelocity", 0.1},
+  };
+  auto it = table.find(env_id);
+  if (it == table.end()) return std::nullopt;
+  return it->second;
+}
+
+RunConfig resolve_config(const ConfigRequest& req) {
+  RunConfig rc;
+  rc.env_id = req.env_id;
+  rc.agent_name = req.agent_name;
+  rc.agent.algo = parse_algo(req.agent_name);  // UscError listing the valid names
+  ConfigSchema schema = make_schema(rc);
+  ConfigErrors errors;
+  std::set<std::string> set_keys;
+
+  if (req.use_embedded_default) {
+    apply_yaml_config(schema, embedded_default_config(), "<embedded default config>", req.env_id,
+                      req.valid_env_ids, errors, &set_keys);
+    rc.sources.push_back("<embedded default config>");
+  }
+  if (!req.config_file.empty()) {
+    const std::string text = read_file(req.config_file);  // UscError naming the path
+    apply_yaml_config(schema, text, req.config_file, req.env_id, req.valid_env_ids, errors, &set_keys);
+    rc.sources.push_back(req.config_file);
+  }
+  for (const auto& a : req.sets) {
+    apply_set(schema, a, errors, &set_keys);
+    rc.sources.push_back("--set " + a);
+  }
+  errors.throw_if_any();
+  if (req.steps) {
+    if (*req.steps < 1) throw UscError("--steps: must be >= 1, got " + std::to_string(*req.steps));
+    rc.train.steps = *req.steps;
+    rc.sources.push_back("--steps " + std::to_string(*req.steps));
+  }
+  if (req.seed) {
+    if (*req.seed < 0) throw UscError("--seed: must be >= 0, got " + std::to_string(*req.seed));
+    rc.train.seed = *req.seed;
+    rc.sources.push_back("--seed " + std::to_string(*req.seed));
+  }
+
+  // chi: an explicit agent.cost_limit wins, then the paper's table, then the env's own hint.
+  if (set_keys.count("agent.cost_limit")) {
+    rc.cost_limit_source = "config";
+  } else if (auto chi = table_cost_limit(req.env_id)) {
+    rc.agent.cost_limit = *chi;
+    rc.cost_limit_source = "table";
+  } else if (req.env_cost_limit > 0.0) {
+    rc.agent.cost_limit = req.env_cost_limit;
+    rc.cost_limit_source = "env";
+  } else {
+    rc.agent.cost_limit = 5.0;
+    rc.cost_limit_source = "fallback";
+  }
+
+  // Cross-field checks: the agent's own, then the loop's.
+  try {
+    AgentConfig probe = rc.agent;
+    probe.obs_dim = 1;
+    probe.act_dim = 1;
+    validate(probe);
+  } catch (const UscError& e) {
+    throw UscError("config: agent." + std::string(e.what()));
+  }
+  return rc;
+}
+
+nlohmann::json run_config_to_json(RunConfig rc) {
+  ConfigSchema schema = make_schema(rc);
+  nlohmann::json j;
+  j["env"] = rc.env_id;
+  j["agent"] = rc.agent_name;
+  j["obs_dim"] = rc.agent.obs_dim;
+  j["act_dim"] = rc.agent.act_dim;
+  j["sources"] = rc.sources;
+  j["cost_limit_source"] = rc.cost_limit_source;
+  j["config"] = schema.to_json();
+  return j;
+}
+
+RunConfig run_config_from_json(const nlohmann::json& j, const std::string& file) {
+  RunConfig rc;
+  try {
+    rc.env_id = j.at("env").get<std::string>();
+    rc.agent_name = j.at("agent").get<std::string>();
+    rc.agent.algo = parse_algo(rc.agent_name);
+    rc.agent.obs_dim = j.at("obs_dim").get<int>();
+    rc.agent.act_dim = j.at("act_dim").get<int>();
+    rc.sources = j.at("sources").get<std::vector<std::string>>();
+    rc.cost_limit_source = j.at("cost_limit_source").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw UscError(file + ": not a usc config.json: " + e.what());
+  }
+  ConfigSchema schema = make_schema(rc);
+  ConfigErrors errors;
+  if (!j.contains("config")) throw UscError(file + ": config: missing");
+  schema.apply_json(j.at("config"), file, errors);
+  errors.throw_if_any();
+  return rc;
+}
+
+}  // namespace usc

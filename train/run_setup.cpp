@@ -1,0 +1,137 @@
+#include "train/run_setup.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "agents/agent_config.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "testbed/registry.h"
+#include "train/checkpoint_store.h"
+#include "train/trainer.h"
+
+namespace fs = std::filesystem;
+
+namespace usc {
+namespace {
+
+// The entries a run folder consists of (what --force may remove).
+const char* kRunEntries[] = {"config.json", "progress.csv", "metrics.jsonl", "final.json", "agent.bin", "checkpoints"};
+
+std::vector<std::string> env_ids() {
+  std::vector<std::string> ids;
+  for (const auto& e : list_envs()) ids.push_back(e.id);
+  return ids;
+}
+
+std::unique_ptr<Agent> build_agent(const RunConfig& rc) {
+  return make_agent(rc.agent, static_cast<uint64_t>(rc.train.seed));
+}
+
+void write_config_json(const std::string& dir, const RunConfig& rc) {
+  write_file_atomic(dir + "/config.json", run_config_to_json(rc).dump(2) + "\n");
+}
+
+}  // namespace
+
+void prepare_new_run_dir(const std::string& dir, bool force) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw UscError(dir + ": exists and is not a folder");
+    if (!fs::is_empty(dir, ec)) {
+      if (!force)
+        throw UscError(dir + ": run folder exists and is not empty; use --force to overwrite it or "
+                       "`usc resume --run " + dir + "` to continue it");
+      for (const char* e : kRunEntries) fs::remove_all(fs::path(dir) / e, ec);
+    }
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw UscError(dir + ": cannot create the run folder: " + ec.message());
+}
+
+RunConfig load_run_config(const std::string& run_dir) {
+  const std::string file = run_dir + "/config.json";
+  if (!fs::exists(file)) throw UscError(file + ": not found (is " + run_dir + " a usc run folder?)");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(file));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw UscError(file + ": not valid JSON: " + e.what());
+  }
+  return run_config_from_json(j, file);
+}
+
+RunConfig resolve_new_run(ConfigRequest req) {
+  parse_algo(req.agent_name);                // a bad --agent first: cheapest to report
+  auto env = make_env(req.env_id);           // an unknown id lists the valid ones
+  const EnvSpec& spec = env->spec();
+  req.valid_env_ids = env_ids();
+  req.env_cost_limit = spec.default_cost_limit;
+  RunConfig rc = resolve_config(req);
+  rc.agent.obs_dim = spec.observation_space.size();
+  rc.agent.act_dim = spec.action_space.size();
+  return rc;
+}
+
+nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_dir, bool force) {
+  RunConfig rc = resolve_new_run(req);
+  prepare_new_run_dir(out_dir, force);
+  write_config_json(out_dir, rc);
+  TrainerOptions o;
+  o.run_dir = out_dir;
+  o.config = rc;
+  Trainer t(o, make_env(rc.env_id), make_env(rc.env_id), build_agent(rc));
+  return t.run();
+}
+
+nlohmann::json resume_run(const std::string& run_dir, std::optional<int64_t> steps) {
+  RunConfig rc = load_run_config(run_dir);
+  if (steps) {
+    if (*steps < 1) throw UscError("--steps: must be >= 1, got " + std::to_string(*steps));
+    rc.train.steps = *steps;
+  }
+  TrainerOptions o;
+  o.run_dir = run_dir;
+  o.config = rc;
+  Trainer t(o, make_env(rc.env_id), make_env(rc.env_id), build_agent(rc));
+  const int64_t at = t.restore();
+  if (at >= rc.train.steps)
+    throw UscError(run_dir + ": the run is already at env step " + std::to_string(at) +
+                   (steps ? " (>= --steps " + std::to_string(*steps) + ")"
+                          : " (its configured total); pass --steps N with a larger N to continue"));
+  if (steps) {
+    rc.sources.push_back("resume --steps " + std::to_string(*steps));
+    write_config_json(run_dir, rc);
+  }
+  std::error_code ec;
+  fs::remove(run_dir + "/final.json", ec);  // no stale summary while the run goes on
+  return t.run();
+}
+
+std::unique_ptr<Agent> load_run_agent(const std::string& run_dir, const RunConfig& rc, std::string* source) {
+  auto agent = build_agent(rc);
+  std::string file = run_dir + "/agent.bin";
+  if (!fs::exists(file)) {
+    CheckpointStore store(run_dir);
+    auto c = store.latest_good([](const std::string& m) { std::cerr << "usc: warning: " << m << "\n"; });
+    if (!c) throw UscError(run_dir + ": no trained agent (no agent.bin and no usable checkpoint)");
+    file = c->dir + "/agent.bin";
+  }
+  agent->load(file);
+  if (source) *source = file;
+  return agent;
+}
+
+EvalReport evaluate_run(const std::string& run_dir, int episodes, std::optional<int64_t> seed) {
+  if (episodes < 1) throw UscError("--episodes: must be >= 1, got " + std::to_string(episodes));
+  RunConfig rc = load_run_config(run_dir);
+  EvalReport rep;
+  auto agent = load_run_agent(run_dir, rc, &rep.agent_file);
+  auto env = make_env(rc.env_id);
+  rep.seed = static_cast<uint64_t>(seed ? *seed : rc.train.seed);
+  Evaluator ev(rc.agent.obs_dim, rc.agent.act_dim, episodes);
+  rep.summary = ev.run(*env, *agent, rep.seed, kEvalCommand, episodes, rc.train.max_episode_steps);
+  return rep;
+}
+
+}  // namespace usc

@@ -1,0 +1,153 @@
+#pragma once
+// The training loop: joins one Env and one Agent through plain float vectors. Warm-up random
+// actions, `updates_per_step` updates per env step, bootstrapping on truncation (only `terminated`
+// is stored as terminal), deterministic test rounds on a second env instance, periodic logs and
+// checkpoints, divergence guards, and exact resume.
+//
+// Exact resume without an env save API: training episode e always starts with
+// env.reset(episode_seed(seed, kTrainEpisodes, e)), and a checkpoint stores the actions taken so far
+// in the current episode; restoring re-runs them on a freshly reset env (checked against a hash of
+// the observation), which rebuilds the env state bit for bit. Test rounds always reset their env.
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "agents/agent.h"
+#include "testbed/env.h"
+#include "train/checkpoint_store.h"
+#include "train/evaluate.h"
+#include "train/progress_display.h"
+#include "train/run_config.h"
+#include "train/run_log.h"
+
+namespace usc {
+
+// Requests a clean stop (SIGINT/SIGTERM handlers call this): the loop writes a checkpoint and ends.
+void request_stop();
+bool stop_requested();
+void clear_stop_request();
+
+struct TimeSplit {
+  double env = 0.0;           // env.step and env.reset of training episodes
+  double agent_act = 0.0;     // agent.act / random_action
+  double agent_update = 0.0;  // agent.store + agent.update
+  double loop = 0.0;          // everything else in the loop: conversions, checks, bookkeeping, logs
+  double eval = 0.0;          // test rounds
+  double checkpoint = 0.0;    // checkpoint writing
+  double total() const { return env + agent_act + agent_update + loop + eval + checkpoint; }
+};
+
+struct TrainerOptions {
+  std::string run_dir;
+  RunConfig config;                                  // resolved; agent.obs_dim/act_dim set
+  std::function<void(const std::string&)> warn;      // one-line warnings (stderr by default)
+  std::FILE* progress_out = stdout;
+};
+
+class Trainer {
+ public:
+  Trainer(TrainerOptions opts, std::unique_ptr<Env> env, std::unique_ptr<Env> test_env, std::unique_ptr<Agent> agent);
+  ~Trainer();
+
+  // Loads the newest good checkpoint (falling back past damaged ones) and cuts the logs back to
+  // it. Returns the step it resumes from. Throws UscError when there is no usable checkpoint.
+  int64_t restore();
+
+  // The whole run: train to config.train.steps, then finish(). Returns final.json's content.
+  // Divergence: final.json gets status "diverged" and a DivergenceError names what, when, and the
+  // checkpoint kept. A stop request: a checkpoint at the current step, then UscError.
+  nlohmann::json run();
+
+  // Pieces of run(), for tests: train until `target` total env steps (or a stop request).
+  void run_until(int64_t target);
+  // Final test round, final row, final checkpoint, RUN/agent.bin (no replay) and final.json.
+  nlohmann::json finish(const std::string& status = "completed", const std::string& message = "");
+  // Writes a checkpoint now (at the current step).
+  CheckpointRef checkpoint();
+
+  Agent& agent() { return *agent_; }
+  int64_t steps() const { return steps_; }
+  int64_t episodes() const { return episodes_; }
+  const TimeSplit& times() const { return times_; }
+  // Share of the training time spent in the loop itself (not env, agent, test rounds, checkpoints), in %.
+  double loop_overhead_percent() const;
+
+ private:
+  struct Interval {                 // sums over the current log interval
+    int64_t start_step = 0;
+    double start_time = 0.0;
+    int episodes = 0;
+    double ret = 0.0, cost = 0.0, len = 0.0;
+    std::array<double, 9> stat_sum{};
+    std::array<int64_t, 9> stat_n{};
+    int64_t updates = 0;
+  };
+
+  void step_once();
+  void start_episode();
+  void end_episode(bool truncated);
+  void after_step();
+  void test_round();
+  void write_row(bool with_test);
+  void check_update(const UpdateStats& s);
+  void probe_parameters(const char* when);
+  [[noreturn]] void diverge(const std::string& what_and_detail);
+  std::string when_text() const;
+  std::string when_text(int64_t step, int ep_step) const;
+  double now_s() const;
+  nlohmann::json state_json() const;
+  void load_state(const nlohmann::json& j, const std::string& file);
+  void replay_episode_prefix(uint64_t expected_hash, const std::string& file);
+  uint64_t obs_hash() const;
+
+  TrainerOptions opts_;
+  const TrainConfig& tc_;
+  const AgentConfig& ac_;
+  std::unique_ptr<Env> env_, test_env_;
+  std::unique_ptr<Agent> agent_;
+  CheckpointStore store_;
+  std::unique_ptr<RunLog> log_;
+  ProgressDisplay progress_;
+  Evaluator evaluator_;
+  uint64_t seed_;
+  int ep_limit_ = 0;
+
+  // Loop state (all saved in checkpoints).
+  int64_t steps_ = 0, episodes_ = 0, updates_ = 0, test_rounds_ = 0;
+  bool in_episode_ = false;
+  int ep_len_ = 0;
+  double ep_ret_ = 0.0, ep_cost_ = 0.0;
+  Interval interval_;
+  std::array<EpisodeFigures, 10> recent_{};   // last 10 training episodes (ring)
+  int64_t recent_n_ = 0;
+  EpisodeFigures last_ep_{};
+  EvalSummary last_test_{};
+  bool has_test_ = false;
+  int applicable_ = -1;                       // bit mask of UpdateStats fields that apply (-1 = unknown)
+  double time_offset_ = 0.0;                  // wall seconds of earlier processes of this run
+  TimeSplit times_;
+  int64_t last_row_step_ = -1, last_ckpt_step_ = -1, last_test_step_ = -1;
+  std::string last_ckpt_dir_;
+
+  // Buffers sized once.
+  Eigen::VectorXf obs_, next_obs_, act_;
+  Eigen::VectorXd act_d_;
+  Eigen::MatrixXd actions_;                   // act_dim x ep_limit_: actions of the current episode
+  Eigen::MatrixXf probe_obs_, probe_act_;
+  Eigen::VectorXf probe_out_;
+
+  std::chrono::steady_clock::time_point start_, t_prev_;
+  double phase_extra_ = 0.0;                  // eval/checkpoint seconds inside the current step
+  double rate_ = 0.0, rate_time_ = -1.0;      // recent steps/s for the display
+  int64_t rate_steps_ = 0;
+};
+
+}  // namespace usc
