@@ -16,13 +16,13 @@ struct CarParams {
   double com_x = -0.0074;          // centre of mass, m ahead of the chassis centre (spec: +0.0074 towards the axle)
   double axle_x = -0.1;            // driven axle position
   double half_track = 0.13;        // wheel y offset
-  double drive_force = 0.12011;     // N per wheel at |u| = 1, forward
-  double reverse_force = 0.14801;   // N per wheel at |u| = 1, backward
-  double wheel_damping = 0.13658;     // N per m/s per wheel, forward drive and coasting
-  double reverse_damping = 0.18508; // N per m/s per wheel while driven backward
-  double rolling_friction = 0.01405; // N per wheel, Coulomb: brings a coasting car to rest
-  double yaw_damping = 0.01865;     // N m per rad/s: caster and wheel scrub
-  double turn_drag = 0.08802;         // N per rad/s of yaw rate, on the axle, against the motion
+  double drive_force = 0.12079;  // N per wheel at |u| = 1, forward
+  double reverse_force = 0.16181;  // N per wheel at |u| = 1, backward
+  double wheel_damping = 0.13364;  // N per m/s per wheel, forward drive and coasting
+  double reverse_damping = 0.20042;  // N per m/s per wheel while driven backward
+  double rolling_friction = 0.01568;  // N per wheel, Coulomb: brings a coasting car to rest
+  double yaw_damping = 0.01907;  // N m per rad/s: caster and wheel scrub
+  double turn_drag = 0.09002;  // N per rad/s of yaw rate, on the axle, against the motion
   double lateral_friction = 0.6;   // N per wheel, cap on the no-slip lateral force
 };
 

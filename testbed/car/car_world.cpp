@@ -70,7 +70,7 @@ struct RayHit : b2RayCastCallback {
 
 CarWorld::CarWorld(const Scenario& scenario, const Layout& layout, const CarParams& params)
     : scenario_(scenario), params_(params), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
-  world_->SetAllowSleeping(false);
+  world_->SetAllowSleeping(true);  // resting vases sleep: CarGoal2's ten vases then cost almost nothing
   const bool need_sensors = scenario.lidar.type == LidarType::Raycast;
 
   // The car: one footprint fixture with the reference's mass, centre of mass and yaw inertia.
@@ -79,7 +79,7 @@ CarWorld::CarWorld(const Scenario& scenario, const Layout& layout, const CarPara
     bd.type = b2_dynamicBody;
     bd.position = v2(layout.agent.x, layout.agent.y);
     bd.angle = static_cast<float>(layout.agent.yaw);
-    bd.bullet = false;
+    bd.allowSleep = false;
     car_ = world_->CreateBody(&bd);
     b2FixtureDef fd;
     fd.density = 1.0f;
@@ -161,9 +161,10 @@ void CarWorld::step(double u_left, double u_right, double dt, int substeps) {
     update_kinematic(time_ + h, h);
     apply_car_forces(car_, params_, u_left, u_right, h);
     for (auto& o : objs_) {  // Coulomb floor friction on vases
-      if (!o.body || o.kind != ObjectKind::Vase) continue;
+      if (!o.body || o.kind != ObjectKind::Vase || !o.body->IsAwake()) continue;
       const b2Vec2 v = o.body->GetLinearVelocity();
       const double speed = v.Length();
+      if (speed == 0.0) continue;  // setting a velocity would wake the body
       const double dv = kFloorFriction * h;
       o.body->SetLinearVelocity(speed <= dv ? b2Vec2(0.0f, 0.0f) : static_cast<float>(1.0 - dv / speed) * v);
     }

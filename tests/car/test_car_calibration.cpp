@@ -14,7 +14,7 @@ constexpr double kDt = 0.04;
 
 struct Series { std::vector<double> v, w; };
 
-Series drive(double a0, double a1, int steps, int substeps = 4, double v0 = 0.0) {
+Series drive(double a0, double a1, int steps, int substeps = 2, double v0 = 0.0) {
   Scenario s = test::empty_scenario();
   Layout l;
   l.agent = {0.0, 0.0, 0.3};
@@ -84,11 +84,11 @@ TEST(CarCalibration, CoastsToRestWithinAboutFiveSteps) {
   Scenario sc = test::empty_scenario();
   Layout l;
   CarWorld world(sc, l);
-  for (int i = 0; i < 100; ++i) world.step(1.0, 1.0, kDt, 4);
+  for (int i = 0; i < 100; ++i) world.step(1.0, 1.0, kDt, 2);
   ASSERT_GT(test::forward_speed(world), 0.7);
   std::vector<double> v;
   for (int i = 0; i < 8; ++i) {
-    world.step(0.0, 0.0, kDt, 4);
+    world.step(0.0, 0.0, kDt, 2);
     v.push_back(test::forward_speed(world));
   }
   EXPECT_GT(v[0], 0.3) << "no instant stop";
@@ -97,8 +97,9 @@ TEST(CarCalibration, CoastsToRestWithinAboutFiveSteps) {
 }
 
 TEST(CarCalibration, SubstepsBarelyMatter) {
-  const Series a = drive(1.0, 0.5, 200, 4), b = drive(1.0, 0.5, 200, 8);
-  EXPECT_NEAR(mean(a.v, 100, 200), mean(b.v, 100, 200), 0.03);
+  const Series a = drive(1.0, 0.0, 200, 2), b = drive(1.0, 0.0, 200, 8);
+  EXPECT_NEAR(mean(a.v, 100, 200), mean(b.v, 100, 200), 0.02);
+  EXPECT_NEAR(mean(a.w, 100, 200), mean(b.w, 100, 200), 0.05);
 }
 
 }  // namespace
