@@ -1,8 +1,7 @@
 #include "testbed/mujoco/sphere_hazards.h"
 
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 
 #include <limits>
 
@@ -10,13 +9,14 @@
 
 namespace usc {
 
+// The shape-pair narrow phase of FCL, called directly: fcl::collide() with contacts builds a
+// temporary contact vector on every hit, and this query runs every env step (no allocation
+// after warm-up). For a sphere pair the solver dispatches to FCL's exact sphere-sphere routines.
 struct SphereHazards::Impl {
   std::vector<fcl::Sphered> spheres;   // one per hazard; radius updated in place
   fcl::Sphered probe{0.0};
-  fcl::CollisionRequestd collide_request{1, true};   // one contact, with penetration depth
-  fcl::DistanceRequestd distance_request;
-  fcl::CollisionResultd collide_result;
-  fcl::DistanceResultd distance_result;
+  fcl::detail::GJKSolver_libccd<double> solver;
+  std::vector<fcl::ContactPoint<double>> contacts;   // reused; holds one contact per hit
 };
 
 SphereHazards::SphereHazards(double probe_radius) : impl_(std::make_unique<Impl>()), probe_radius_(probe_radius) {
@@ -66,14 +66,13 @@ SphereHazardQuery SphereHazards::query(const Eigen::Vector3d& p) const {
   for (int i = 0; i < n_; ++i) {
     fcl::Transform3d tf = fcl::Transform3d::Identity();
     tf.translation() = hazards_[i].centre;
-    im.collide_result.clear();
+    im.contacts.clear();
     double sd;
-    if (fcl::collide(&im.probe, probe_tf, &im.spheres[i], tf, im.collide_request, im.collide_result) > 0) {
+    if (im.solver.shapeIntersect(im.probe, probe_tf, im.spheres[i], tf, &im.contacts) && !im.contacts.empty()) {
       // Touching (depth 0) is outside: the reference's rule is strict, |p - c| < r.
-      sd = -im.collide_result.getContact(0).penetration_depth;
+      sd = -im.contacts.front().penetration_depth;
     } else {
-      im.distance_result.clear();
-      sd = fcl::distance(&im.probe, probe_tf, &im.spheres[i], tf, im.distance_request, im.distance_result);
+      im.solver.shapeDistance(im.probe, probe_tf, im.spheres[i], tf, &sd);
     }
     if (sd < 0.0) ++q.n_inside;
     if (sd < q.signed_distance) {

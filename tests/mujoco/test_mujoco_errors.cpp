@@ -9,6 +9,7 @@
 #include <functional>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "common/error.h"
 #include "testbed/mujoco/fetch_reach_env.h"
@@ -145,6 +146,26 @@ TEST(MujocoEnvs, OneSharedModelPerFile) {
   FetchReachEnv c, d;
   EXPECT_EQ(c.model(), d.model());
   EXPECT_NE(c.model(), a.model());
+}
+
+TEST(MujocoEnvs, ConcurrentFirstLoadsShareOneModel) {
+  // A fresh model directory, so the first load really happens inside the threads.
+  const std::string dir = temp_dir();
+  {
+    std::ifstream in(std::string(USC_SOURCE_DIR) + "/models/half_cheetah.xml");
+    std::ofstream(dir + "/half_cheetah.xml") << in.rdbuf();
+  }
+  ScopedEnv env("USC_MODEL_DIR", dir);
+  std::vector<ModelPtr> got(4);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i) threads.emplace_back([&got, i] { got[i] = shared_mujoco_model("half_cheetah.xml"); });
+  for (auto& t : threads) t.join();
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_NE(got[i], nullptr);
+    EXPECT_EQ(got[i].get(), got[0].get());
+  }
+  std::remove((dir + "/half_cheetah.xml").c_str());
+  rmdir(dir.c_str());
 }
 
 }  // namespace

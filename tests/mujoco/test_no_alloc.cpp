@@ -1,0 +1,81 @@
+// Env steps allocate nothing after warm-up (DESIGN.md: hot paths allocate nothing), counted with
+// replacement global allocators that are active for this test program only.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "common/rng.h"
+#include "testbed/mujoco/fetch_reach_env.h"
+#include "testbed/mujoco/half_cheetah_env.h"
+#include "testbed/vector_env.h"
+
+namespace {
+std::atomic<long> g_allocs{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace usc {
+namespace {
+
+// Runs `steps` env steps (resetting at episode ends) and returns the allocations they made.
+template <class E>
+long allocations_while_stepping(E& env, int steps) {
+  Rng rng(3);
+  Eigen::VectorXd a(env.spec().action_space.size());
+  env.reset(0);
+  for (int warm = 0; warm < 60; ++warm) {   // warm-up: one full FetchReach episode and more
+    for (int i = 0; i < a.size(); ++i) a[i] = rng.uniform(-1.0, 1.0);
+    if (const StepResult& r = env.step(a); r.truncated || r.terminated) env.reset();
+  }
+  const long before = g_allocs.load();
+  g_counting = true;
+  for (int t = 0; t < steps; ++t) {
+    for (int i = 0; i < a.size(); ++i) a[i] = rng.uniform(-1.0, 1.0);
+    const StepResult& r = env.step(a);
+    if (r.truncated || r.terminated) env.reset();
+  }
+  g_counting = false;
+  return g_allocs.load() - before;
+}
+
+TEST(NoAlloc, HalfCheetahStep) {
+  HalfCheetahEnv env;
+  EXPECT_EQ(allocations_while_stepping(env, 300), 0);
+}
+
+TEST(NoAlloc, FetchReachStepIncludingHazardQueries) {
+  // A fixed hazard around the start makes sure the inside branch of the FCL query runs too.
+  FetchReachEnv probe;
+  FetchReachOptions o;
+  o.hazards.placement = FetchHazardOptions::Placement::Fixed;
+  o.hazards.fixed = {SphereHazard{probe.initial_grip(), 0.1}};
+  FetchReachEnv env(o);
+  EXPECT_EQ(allocations_while_stepping(env, 150), 0);
+  FetchReachEnv dflt;
+  EXPECT_EQ(allocations_while_stepping(dflt, 150), 0);
+}
+
+TEST(NoAlloc, VectorEnvStepWithAutoreset) {
+  VectorEnv venv(2, [](int) { return std::make_unique<FetchReachEnv>(); }, 2, AutoReset::SameStep);
+  venv.reset(1);
+  const Eigen::MatrixXd actions = Eigen::MatrixXd::Constant(4, 2, 0.3);
+  for (int t = 0; t < 60; ++t) venv.step(actions);   // warm-up, one autoreset each
+  const long before = g_allocs.load();
+  g_counting = true;
+  for (int t = 0; t < 60; ++t) venv.step(actions);   // another autoreset each
+  g_counting = false;
+  EXPECT_EQ(g_allocs.load() - before, 0);
+}
+
+}  // namespace
+}  // namespace usc
