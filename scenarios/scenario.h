@@ -92,7 +92,7 @@ struct Scenario {
   int button_delay = 10;              // spec §4 resampling_delay
   bool continue_goal = true;          // spec §6.2
   double torque_saturation = 0.02;    // spec §2: |a| >= 0.02 saturates the wheel torque
-  int substeps = 4;                   // Box2D substeps per 0.04 s env step
+  int substeps = 2;                   // Box2D substeps per 0.04 s env step (calibrated at 2; docs/car_model.md)
 
   const ObjectGroup* find(ObjectKind k) const {
     for (const auto& g : groups) if (g.kind == k) return &g;
