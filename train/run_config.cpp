@@ -1,5 +1,6 @@
 #include "train/run_config.h"
 
+#include <filesystem>
 #include <map>
 
 #include "common/atomic_file.h"
@@ -167,6 +168,18 @@ RunConfig run_config_from_json(const nlohmann::json& j, const std::string& file)
   schema.apply_json(j.at("config"), file, errors);
   errors.throw_if_any();
   return rc;
+}
+
+RunConfig load_run_config(const std::string& run_dir) {
+  const std::string file = run_dir + "/config.json";
+  if (!std::filesystem::exists(file)) throw UscError(file + ": not found (is " + run_dir + " a usc run folder?)");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(file));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw UscError(file + ": not valid JSON: " + e.what());
+  }
+  return run_config_from_json(j, file);
 }
 
 }  // namespace usc

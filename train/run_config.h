@@ -65,5 +65,7 @@ RunConfig resolve_config(const ConfigRequest& req);
 // config.json: {"env", "agent", "sources", "cost_limit_source", "config": {"train": {..}, "agent": {..}}}
 nlohmann::json run_config_to_json(RunConfig rc);
 RunConfig run_config_from_json(const nlohmann::json& j, const std::string& file);
+// Reads RUN/config.json (UscError naming the file when missing or damaged).
+RunConfig load_run_config(const std::string& run_dir);
 
 }  // namespace usc

@@ -49,17 +49,6 @@ void prepare_new_run_dir(const std::string& dir, bool force) {
   if (ec) throw UscError(dir + ": cannot create the run folder: " + ec.message());
 }
 
-RunConfig load_run_config(const std::string& run_dir) {
-  const std::string file = run_dir + "/config.json";
-  if (!fs::exists(file)) throw UscError(file + ": not found (is " + run_dir + " a usc run folder?)");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(file));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw UscError(file + ": not valid JSON: " + e.what());
-  }
-  return run_config_from_json(j, file);
-}
 
 RunConfig resolve_new_run(ConfigRequest req) {
   parse_algo(req.agent_name);                // a bad --agent first: cheapest to report

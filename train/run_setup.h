@@ -19,9 +19,6 @@ namespace usc {
 // Throws unless `dir` is absent or empty; with force, the run-folder entries we own are removed.
 void prepare_new_run_dir(const std::string& dir, bool force);
 
-// Reads RUN/config.json (UscError naming the file when missing or damaged).
-RunConfig load_run_config(const std::string& run_dir);
-
 // Resolves the config for a new run: env created first (its id checked, its spec gives the
 // observation and action sizes and a cost-limit hint), then every config source.
 RunConfig resolve_new_run(ConfigRequest req);

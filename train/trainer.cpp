@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -46,6 +47,22 @@ double get_num(const nlohmann::json& j) { return j.is_null() ? std::nan("") : j.
 void request_stop() { g_stop.store(true, std::memory_order_relaxed); }
 bool stop_requested() { return g_stop.load(std::memory_order_relaxed); }
 void clear_stop_request() { g_stop.store(false, std::memory_order_relaxed); }
+
+namespace {
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop.load(std::memory_order_relaxed) && sig == SIGINT) {
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+    return;
+  }
+  g_stop.store(true, std::memory_order_relaxed);
+}
+}  // namespace
+
+void install_stop_signal_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
 
 Trainer::Trainer(TrainerOptions opts, std::unique_ptr<Env> env, std::unique_ptr<Env> test_env,
                  std::unique_ptr<Agent> agent)

@@ -34,6 +34,8 @@ namespace usc {
 void request_stop();
 bool stop_requested();
 void clear_stop_request();
+// SIGINT and SIGTERM call request_stop(); a second SIGINT ends the process at once.
+void install_stop_signal_handlers();
 
 struct TimeSplit {
   double env = 0.0;           // env.step and env.reset of training episodes
