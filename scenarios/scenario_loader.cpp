@@ -451,7 +451,7 @@ Scenario parse_root(const Value& root, const std::string& label) {
     });
     if (!ok) v.fail("'" + s.name + "' is not a valid name (valid: letters, digits, '_', '-', '.')");
   }
-  if (m.has("description")) s.description = m.get("description").string(4096);
+  if (m.has("description")) s.description = m.get("description").string(4096, /*allow_newlines=*/true);
   if (m.has("task")) s.task = m.get("task").choice({"goal", "button"}) == 0 ? Task::Goal : Task::Button;
 
   if (m.has("placement")) {
@@ -527,17 +527,12 @@ Scenario parse_root(const Value& root, const std::string& label) {
 Scenario parse_scenario(const std::string& text, const std::string& label) {
   try {
     yaml::guard_input(text, label, kMaxScenarioBytes, kMaxScenarioDepth);
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
-      throw UscError(located(label, 1, 1, "", "the file is empty (valid: a mapping with at least 'objects')"));
-    if (docs.size() > 1) {
-      const YAML::Mark mk = docs[1].Mark();
-      throw UscError(located(label, mk.is_null() ? 0 : mk.line + 1, mk.is_null() ? 0 : mk.column + 1, "",
-                             "a second YAML document (valid: exactly one document per scenario file)"));
-    }
+    yaml::guard_events(text, label, kMaxScenarioEvents);  // one document, bounded; see yaml_reader.h
+    const YAML::Node doc = YAML::Load(text);
+    if (doc.IsNull()) throw UscError(located(label, 1, 1, "", "the file is empty (valid: a mapping with at least 'objects')"));
     YAML::Mark start;  // line 0, column 0 -> printed as 1:1
-    const Value root(&label, docs[0], "", start);
-    if (!docs[0].IsMap()) root.fail("expected a mapping of keys (name, task, placement, agent, objects, ...), got " + root.describe());
+    const Value root(&label, doc, "", start);
+    if (!doc.IsMap()) root.fail("expected a mapping of keys (name, task, placement, agent, objects, ...), got " + root.describe());
     return parse_root(root, label);
   } catch (const UscError&) {
     throw;

@@ -11,6 +11,7 @@ namespace usc {
 
 inline constexpr size_t kMaxScenarioBytes = 1 << 20;  // 1 MiB
 inline constexpr int kMaxScenarioDepth = 64;           // nesting estimate, see yaml::guard_input
+inline constexpr long kMaxScenarioEvents = 200000;   // YAML nodes per file
 inline constexpr int kMaxGroups = 64;
 inline constexpr int kMaxGroupCount = 200;             // objects per group
 inline constexpr int kMaxTotalObjects = 1000;

@@ -1,10 +1,13 @@
 // Typed, located access to YAML nodes (yaml_reader.h).
 #include "scenarios/yaml_reader.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "common/error.h"
 
@@ -85,6 +88,58 @@ void guard_input(const std::string& text, const std::string& file, size_t max_by
   }
 }
 
+namespace {
+// Counts parser events; throws at a second document or past the limit.
+class EventGuard : public YAML::EventHandler {
+ public:
+  EventGuard(const std::string& file, long max_events) : file_(file), max_(max_events) {}
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (++docs_ > 1)
+      throw UscError(located(file_, m.line + 1, m.column + 1, "",
+                             "a second YAML document (valid: exactly one document per scenario file)"));
+    tick(m);
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { tick(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { tick(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { tick(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { tick(m); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { tick(m); }
+  void OnMapEnd() override {}
+
+ private:
+  void tick(const YAML::Mark& m) {
+    if (++events_ > max_)
+      throw UscError(located(file_, m.line + 1, m.column + 1, "",
+                             "more than " + std::to_string(max_) + " YAML nodes (a stray ',' outside [...] can cause this)"));
+  }
+  const std::string& file_;
+  long max_;
+  long events_ = 0;
+  int docs_ = 0;
+};
+}  // namespace
+
+void guard_events(const std::string& text, const std::string& file, long max_events) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  EventGuard guard(file, max_events);
+  while (parser.HandleNextDocument(guard)) {
+  }
+}
+
+std::string printable(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size() && i < 40; ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f) out += static_cast<char>(c);
+    else { char b[8]; std::snprintf(b, sizeof b, "\\x%02x", c); out += b; }
+  }
+  if (s.size() > 40) out += "...";
+  return out;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Range
 
@@ -148,15 +203,7 @@ std::string Value::describe() const {
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Map: return "a mapping";
     case YAML::NodeType::Scalar: {
-      const std::string& s = node_.Scalar();
-      std::string out = "'";
-      for (size_t i = 0; i < s.size() && i < 40; ++i) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        if (c >= 0x20 && c < 0x7f) out += static_cast<char>(c);
-        else { char b[8]; std::snprintf(b, sizeof b, "\\x%02x", c); out += b; }
-      }
-      if (s.size() > 40) out += "...";
-      return out + "'" + (quoted(node_) ? " (a quoted string)" : "");
+      return "'" + printable(node_.Scalar()) + "'" + (quoted(node_) ? " (a quoted string)" : "");
     }
     default: return "an undefined value";
   }
@@ -198,13 +245,14 @@ bool Value::boolean() const {
   fail("expected true or false, got " + describe() + " (valid: true, false)");
 }
 
-std::string Value::string(size_t max_len) const {
+std::string Value::string(size_t max_len, bool allow_newlines) const {
   if (!node_.IsScalar()) fail("expected a string, got " + describe());
   const std::string& s = node_.Scalar();
   if (s.size() > max_len) fail("is " + std::to_string(s.size()) + " characters long (valid: at most " +
                                std::to_string(max_len) + ")");
   for (unsigned char c : s)
-    if (c < 0x20 || c == 0x7f) fail("contains a control character");
+    if ((c < 0x20 || c == 0x7f) && !(allow_newlines && (c == '\n' || c == '\t')))
+      fail("contains a control character");
   return s;
 }
 
@@ -265,7 +313,7 @@ Map::Map(const Value& v, const std::vector<std::string>& allowed,
         const size_t d = edit_distance(name, a);
         if (d < best) { best = d; hint = "; did you mean '" + a + "'?"; }
       }
-      Value shown(v.file(), k, v.path().empty() ? name : prefix + name, YAML::Mark::null_mark());
+      Value shown(v.file(), k, prefix + printable(name), YAML::Mark::null_mark());
       shown.fail("unknown key" + hint + " (valid: " + join(allowed) + ")");
     }
     for (const auto& e : entries_)

@@ -16,6 +16,11 @@ namespace usc::yaml {
 // Conservative: it may reject odd but valid YAML, never lets deep input through.
 void guard_input(const std::string& text, const std::string& file, size_t max_bytes, int max_depth);
 
+// Runs the YAML event parser once without building nodes and throws UscError when the text has
+// a second document or more than max_events events. yaml-cpp 0.7 loops forever, allocating, on
+// some inputs (a stray ',' at block level); this pass stops it before YAML::Load runs.
+void guard_events(const std::string& text, const std::string& file, long max_events);
+
 // Numeric range: lo <= v <= hi, or lo < v when lo_open (hi likewise).
 struct Range {
   double lo, hi;
@@ -41,7 +46,7 @@ class Value {
   double number(const Range& r) const;
   long long integer(long long lo, long long hi) const;
   bool boolean() const;
-  std::string string(size_t max_len) const;
+  std::string string(size_t max_len, bool allow_newlines = false) const;
   // One of `choices`; returns its index.
   int choice(const std::vector<std::string>& choices) const;
 
@@ -76,6 +81,9 @@ class Map {
   Value self_;
   std::vector<std::pair<std::string, Value>> entries_;
 };
+
+// Key text safe for a message: printable ASCII, at most 40 characters.
+std::string printable(const std::string& s);
 
 std::string join(const std::vector<std::string>& v, const char* sep = ", ");
 std::string fmt_number(double v);

@@ -223,7 +223,7 @@ TEST(LoaderErrors, EmptyFileAndNonMappingRoot) {
 }
 
 TEST(LoaderErrors, SecondDocument) {
-  expect_error(std::string(kMinimal) + "---\nname: b\n", "t.yaml:4:1: ", "a second YAML document");
+  expect_error(std::string(kMinimal) + "---\nname: b\n", "t.yaml:3:1: ", "a second YAML document");
 }
 
 TEST(LoaderErrors, DeepNestingIsRejectedBeforeParsing) {
