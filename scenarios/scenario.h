@@ -42,13 +42,13 @@ struct Motion {
 // lidar, and reported in info in the order they appear in the file.
 struct ObjectGroup {
   ObjectKind kind = ObjectKind::Hazard;
-  std::string name;                   // lidar group and cost key: "hazards" -> "cost_hazards"
+  std::string name;                   // unique per scenario; names the lidar group in messages (cost keys are per kind)
   int count = 1;
   Shape shape;                        // default per kind (spec §4)
   double keepout = 0.2;               // placement keepout (spec §3)
   bool constrained = true;            // contributes cost (spec §5 is_constrained)
   bool observed = true;               // has a lidar group
-  std::vector<Pose2> poses;           // fixed poses; when non-empty, count == poses.size()
+  std::vector<Pose2> poses;           // fixed poses; when non-empty, count == poses.size() (goal: at most 1, Goal tasks only)
   bool random_yaw = true;             // sampled objects get a uniform yaw in [0, 2pi)
   double cost = 1.0;                  // hazards: scale of the raw cost; contact kinds: cost per contact
   double velocity_cost = 1.0;         // vases: cost per m/s of vase speed (spec §4)

@@ -85,9 +85,8 @@ ObjectGroup default_group(ObjectKind k, Task task) {
 }
 
 std::vector<std::string> group_keys(ObjectKind k) {
-  std::vector<std::string> keys = {"kind", "name", "count", "keepout", "observed", "shape", "random_yaw"};
+  std::vector<std::string> keys = {"kind", "name", "count", "keepout", "observed", "shape", "random_yaw", "poses"};
   if (k != ObjectKind::Goal) {
-    keys.push_back("poses");
     keys.push_back("constrained");
     keys.push_back("cost");
   }
@@ -111,7 +110,6 @@ std::vector<std::pair<std::string, std::string>> foreign_group_keys(ObjectKind k
         if (std::find(ks.begin(), ks.end(), key) != ks.end()) kinds.push_back(to_string(o));
       }
       std::string why = "'" + key + "' is only for kind" + (kinds.size() > 1 ? "s " : " ") + yaml::join(kinds);
-      if (k == ObjectKind::Goal && key == "poses") why += "; the goal is always sampled (the env resamples it at reset and on arrival)";
       if (k == ObjectKind::Goal && (key == "constrained" || key == "cost")) why += "; the goal carries no cost";
       out.emplace_back(key, why);
     }
@@ -273,11 +271,10 @@ ObjectGroup parse_group(const Value& v, Task task, GroupSource& src) {
     if (!valid_group_name(g.name))
       src.name->fail("'" + g.name + "' is not a valid group name (valid: lower-case letters, digits and '_', "
                      "starting with a letter, at most 32 characters)");
-    if (g.name == "sum") src.name->fail("'sum' is reserved (cost_sum is the total cost)");
   }
   if (m.has("poses")) {
     const Value pv = m.get("poses");
-    src.poses = pv.items(1, kMaxGroupCount);
+    src.poses = pv.items(1, kind == ObjectKind::Goal ? 1 : kMaxGroupCount);
     for (const auto& p : src.poses) g.poses.push_back(parse_pose(p));
     g.count = static_cast<int>(g.poses.size());
   }
@@ -347,11 +344,12 @@ void cross_checks(Scenario& s, const Value& root, const std::optional<Value>& ob
     }
   }
   if (goal < 0) objects.fail("no goal group (valid: add one entry with 'kind: goal')");
+  if (s.task == Task::Button && !s.groups[goal].poses.empty())
+    src[goal].poses[0].fail("a button task's goal sits on the goal button; remove 'poses' from the goal group");
   if (s.task == Task::Button && button < 0) objects.fail("task button needs a group with 'kind: button'");
 
-  // Unique names and cost keys.
-  std::vector<std::string> keys;
-  int parts = 0, total = 0;
+  // Unique names (lidar groups and messages refer to groups by name).
+  int total = 0;
   for (size_t i = 0; i < s.groups.size(); ++i) {
     const auto& g = s.groups[i];
     const Value& at = src[i].name ? *src[i].name : src[i].node;
@@ -359,20 +357,8 @@ void cross_checks(Scenario& s, const Value& root, const std::optional<Value>& ob
       if (s.groups[j].name == g.name)
         at.fail("duplicate group name '" + g.name + "' (also used at line " + std::to_string(s.groups[j].line) +
                 "; valid: give each group its own 'name')");
-    std::vector<std::string> mine;
-    if (g.kind == ObjectKind::Vase) mine = {"cost_" + g.name + "_contact", "cost_" + g.name + "_velocity"};
-    else if (g.kind != ObjectKind::Goal) mine = {"cost_" + g.name};
-    for (const auto& k : mine) {
-      if (std::find(keys.begin(), keys.end(), k) != keys.end())
-        at.fail("group name '" + g.name + "' gives the cost key " + k + ", which another group already has");
-      keys.push_back(k);
-    }
-    parts += static_cast<int>(mine.size());
     total += g.count;
   }
-  if (parts > kMaxCostParts)
-    objects.fail("the groups give " + std::to_string(parts) + " cost parts (valid: at most " + std::to_string(kMaxCostParts) +
-                 "; a vase group gives two, every other non-goal group one)");
   if (total > kMaxTotalObjects)
     objects.fail(std::to_string(total) + " objects in all (valid: at most " + std::to_string(kMaxTotalObjects) + ")");
 

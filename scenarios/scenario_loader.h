@@ -15,7 +15,6 @@ inline constexpr long kMaxScenarioEvents = 200000;   // YAML nodes per file
 inline constexpr int kMaxGroups = 64;
 inline constexpr int kMaxGroupCount = 200;             // objects per group
 inline constexpr int kMaxTotalObjects = 1000;
-inline constexpr int kMaxCostParts = 12;               // = Info::kMaxParts (testbed/env.h)
 
 // Reads and parses a file; the file label in messages is `path` as given.
 Scenario load_scenario_file(const std::string& path);

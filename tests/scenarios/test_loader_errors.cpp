@@ -205,10 +205,14 @@ TEST(LoaderErrors, ImpossiblePlacementByArea) {
                "t.yaml:5:12: objects[1].count: ", "no layout can exist");
 }
 
-TEST(LoaderErrors, TooManyCostParts) {
-  std::string y = "objects:\n  - kind: goal\n";
-  for (int i = 0; i < 7; ++i) y += "  - kind: vase\n    name: v" + std::to_string(i) + "\n    count: 0\n";
-  expect_error(y, "t.yaml:2:3: objects: ", "14 cost parts (valid: at most 12");
+TEST(LoaderErrors, GoalTakesAtMostOneFixedPoseAndOnlyInGoalTasks) {
+  const Scenario s = parse_scenario("objects:\n  - kind: goal\n    poses: [[1, 1]]\n", "t.yaml");
+  ASSERT_EQ(s.groups[0].poses.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.groups[0].poses[0].x, 1.0);
+  expect_error("objects:\n  - kind: goal\n    poses: [[1, 1], [0, 0]]\n", "t.yaml:3:12: objects[0].poses: ",
+               "has 2 entries (valid: 1)");
+  expect_error("task: button\nobjects:\n  - kind: button\n  - kind: goal\n    poses: [[1, 1]]\n",
+               "t.yaml:5:13: objects[1].poses[0]: ", "sits on the goal button");
 }
 
 TEST(LoaderErrors, InvalidYamlSyntax) {

@@ -96,5 +96,19 @@ TEST(LoaderRobustness, PathologicalInputsAreBounded) {
   EXPECT_TRUE(parse_is_clean(std::string("\0\0\0", 3), &why)) << why;
 }
 
+TEST(LoaderRobustness, StrayCommaDoesNotRunAway) {
+  // yaml-cpp 0.7 alone loops forever, allocating, on these; the event guard stops them.
+  for (const char* text : {",", "[a],", ", x", "objects:\n  - kind: goal\n,\n"}) {
+    std::string why;
+    EXPECT_TRUE(parse_is_clean(text, &why)) << text << ": " << why;
+    try {
+      parse_scenario(text, "fuzz.yaml");
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const UscError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("fuzz.yaml:", 0), 0u);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace usc
