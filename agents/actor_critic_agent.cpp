@@ -62,7 +62,7 @@ ActorCriticAgent::ActorCriticAgent(const AgentConfig& config, uint64_t seed) : c
       ref_idx_.resize(cfg_.usc_reference_size);
     }
   }
-  if (cfg_.algo == Algo::USC) refiner_.prepare(qc_, cfg_, B);
+  if (cfg_.algo == Algo::USC) refiner_.prepare(qc_, cfg_, usc_pool_size(cfg_));
   actor_.prepare(act_w_, 1);
   filter_.prepare(qc_, O, M, cfg_.csc_candidate_chunk);
   pi_.setZero(M);
@@ -171,7 +171,8 @@ UpdateStats ActorCriticAgent::update() {
   }
   clip_grad_norm(qc_, clip);
   qc_opt_.step(qc_.params(), qc_.grads());
-  if (cfg_.algo == Algo::USC) refiner_.run(qc_, refine_opt_, qc_w_.input(), usc_.detached().u, obs_stats_, st);
+  if (cfg_.algo == Algo::USC)
+    refiner_.run(qc_, refine_opt_, qc_w_.input().leftCols(usc_.pool()), usc_.detached().u, obs_stats_, st);
 
   // Actor (the critics after their steps; pi(S) from the forward above, actor unchanged since).
   actor_.zero_grads();

@@ -120,6 +120,7 @@ std::vector<ConfigField> describe(AgentConfig& c) {
       num("csc.candidate_chunk", &c.csc_candidate_chunk, 1, 1e5, "candidates per critic call"),
       num("csc.sigma_growth", &c.csc_sigma_growth, 1, 100, "candidate sigma growth per chunk"),
       num("usc.penalty_sign", &c.usc_penalty_sign, -1, 1, "+1 as written, -1 flipped"),
+      num("usc.penalty_batch", &c.usc_penalty_batch, 0, 1 << 16, "penalty sub-batch P (0 = batch)"),
       num("usc.n_actions", &c.usc_n_actions, 1, 4096, "random actions per state"),
       flag("usc.log_mean_exp", &c.usc_log_mean_exp, "subtract log N from the logsumexp"),
       num("usc.kappa", &c.usc_kappa, 1e-12, kInf, "delta = kappa tr(K)/M"),
@@ -210,6 +211,10 @@ std::string get_field(AgentConfig& config, const std::string& key) {
   throw UscError(key + ": unknown agent setting");
 }
 
+int usc_pool_size(const AgentConfig& c) {
+  return c.usc_penalty_batch <= 0 || c.usc_penalty_batch >= c.batch ? c.batch : c.usc_penalty_batch;
+}
+
 void validate(const AgentConfig& c) {
   AgentConfig copy = c;
   // Every field within its documented range (a struct filled in code bypasses set_field).
@@ -226,7 +231,8 @@ void validate(const AgentConfig& c) {
   if (c.batch > c.replay_capacity) throw UscError("batch: larger than replay_capacity");
   if (c.usc_penalty_sign != 1.0 && c.usc_penalty_sign != -1.0)
     throw UscError("usc.penalty_sign: must be 1 or -1");
-  if (c.algo == Algo::USC && c.usc_refine_n > c.batch) throw UscError("usc.refine_n: larger than batch");
+  const int pool = usc_pool_size(c);
+  if (c.algo == Algo::USC && c.usc_refine_n > pool) throw UscError("usc.refine_n: larger than the penalty sub-batch");
   if (c.lambda_init > c.lambda_max) throw UscError("lambda.init: larger than lambda.max");
 }
 

@@ -63,6 +63,7 @@ struct AgentConfig {
 
   // USC and USC-NR (DESIGN.md eqs. 1-3, reference C and E).
   double usc_penalty_sign = 1.0;    // +1: the term as written (lowers Q_C at random actions); -1: flipped
+  int usc_penalty_batch = 128;      // P: the first min(P, batch) samples get u and the penalty; 0 = all
   int usc_n_actions = 4;            // random actions per state in the logsumexp
   bool usc_log_mean_exp = false;    // subtract log N (a constant: changes the reported value only)
   double usc_kappa = 0.1;           // delta = kappa * tr(K) / M
@@ -97,5 +98,7 @@ void set_field(AgentConfig& config, const std::string& key, const std::string& v
 std::string get_field(AgentConfig& config, const std::string& key);
 // Cross-field checks (e.g. batch <= replay capacity). Throws UscError naming the field.
 void validate(const AgentConfig& config);
+// USC's penalty sub-batch size P = min(usc_penalty_batch, batch) (0: the whole batch).
+int usc_pool_size(const AgentConfig& config);
 
 }  // namespace usc

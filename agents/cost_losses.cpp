@@ -83,14 +83,17 @@ void UscLoss::prepare(const Mlp& q, const AgentConfig& cfg, int batch) {
   z_eps_ = static_cast<float>(cfg.usc_z_eps);
   kappa_ = static_cast<float>(cfg.usc_kappa);
   log_n_ = cfg.usc_log_mean_exp ? std::log(static_cast<float>(cfg.usc_n_actions)) : 0.0f;
-  pass_.prepare(q, cfg.obs_dim, batch, cfg.usc_n_actions);
+  AgentConfig c = cfg;
+  c.batch = batch;
+  pool_ = usc_pool_size(c);
+  pass_.prepare(q, cfg.obs_dim, pool_, cfg.usc_n_actions);
   if (cfg.usc_reference == "replay") q.prepare(ref_, cfg.usc_reference_size);
-  det_.u.setZero(batch);
-  z_.setZero(batch, cfg.usc_n_actions);
-  soft_.setZero(batch, cfg.usc_n_actions);
-  lse_.setZero(batch);
-  weight_.setZero(batch);
-  tmp_.setZero(batch);
+  det_.u.setZero(pool_);
+  z_.setZero(pool_, cfg.usc_n_actions);
+  soft_.setZero(pool_, cfg.usc_n_actions);
+  lse_.setZero(pool_);
+  weight_.setZero(pool_);
+  tmp_.setZero(pool_);
   c_.setZero(batch);
 }
 
@@ -98,7 +101,7 @@ void UscLoss::draw_actions(Rng& rng) { draw_uniform_actions(rng, pass_.actions()
 
 void UscLoss::compute_u(const Mlp& q, MlpWork& data, const Eigen::MatrixXf* reference) {
   if (reference == nullptr) {
-    inf_.build(q, data, data.cols, kappa_);
+    inf_.build(q, data, pool_, kappa_);
     inf_.in_reference(det_.u);
     return;
   }
@@ -108,15 +111,16 @@ void UscLoss::compute_u(const Mlp& q, MlpWork& data, const Eigen::MatrixXf* refe
   ref_.output_grad().setOnes();
   q.backprop(ref_, false);
   inf_.build(q, ref_, ref_.cols, kappa_);
-  inf_.query(q, ref_, data, data.cols, det_.u);
+  inf_.query(q, ref_, data, pool_, det_.u);
 }
 
 double UscLoss::evaluate(Mlp& q, MlpWork& data, const Eigen::MatrixXf& S, const Eigen::RowVectorXf& y,
                          bool grad, UpdateStats& stats, const Eigen::MatrixXf* reference,
                          const UscDetached* fixed) {
-  const int B = data.cols, N = pass_.n_actions();
+  const int B = data.cols, P = pool_, N = pass_.n_actions();
   q.forward(data);
   const auto Q = data.output().row(0);
+  const auto Qp = data.output().row(0).head(P);
   if (grad || fixed == nullptr) {   // unit-upstream signals: for u, and reused for the TD gradient
     data.output_grad().setOnes();
     q.backprop(data, false);
@@ -132,11 +136,10 @@ double UscLoss::evaluate(Mlp& q, MlpWork& data, const Eigen::MatrixXf& S, const 
   }
   const float inv_s = 1.0f / (det_.sigma + z_eps_);
   // ut_i = log(1 + u_i) (1 + 1{Q_i > mu})
-  weight_ = (det_.u.array().max(0.0f).log1p() *
-             (1.0f + (Q.transpose().array() > det_.mu).cast<float>())).matrix();
+  weight_ = (det_.u.array().max(0.0f).log1p() * (1.0f + (Qp.transpose().array() > det_.mu).cast<float>())).matrix();
 
-  pass_.forward(q, S);
-  const Eigen::Map<const Eigen::MatrixXf> qo(pass_.output().data(), B, N);
+  pass_.forward(q, S.leftCols(P));
+  const Eigen::Map<const Eigen::MatrixXf> qo(pass_.output().data(), P, N);
   z_ = ((qo.array() - det_.mu) * inv_s).matrix();
   tmp_ = z_.rowwise().maxCoeff();
   soft_ = (z_.colwise() - tmp_).array().exp().matrix();
@@ -144,18 +147,19 @@ double UscLoss::evaluate(Mlp& q, MlpWork& data, const Eigen::MatrixXf& S, const 
   soft_.array().colwise() /= lse_.array();
   lse_ = tmp_ + lse_.array().log().matrix();
   // Per-sample penalty: lse_i - log N - z_i.
-  tmp_ = (lse_.array() - log_n_ - (Q.transpose().array() - det_.mu) * inv_s).matrix();
-  const double penalty = 0.5 * static_cast<double>(weight_.dot(tmp_)) / B;
+  tmp_ = (lse_.array() - log_n_ - (Qp.transpose().array() - det_.mu) * inv_s).matrix();
+  const double penalty = 0.5 * static_cast<double>(weight_.dot(tmp_)) / P;
   const auto err = Q - y;
   const double td = 0.5 * static_cast<double>(err.squaredNorm()) / B;
   if (grad) {
-    const float k = sign_ * 0.5f * inv_s / static_cast<float>(B);
-    c_ = err / static_cast<float>(B) - k * weight_.transpose();
+    const float k = sign_ * 0.5f * inv_s / static_cast<float>(P);
+    c_ = err / static_cast<float>(B);
+    c_.head(P) -= k * weight_.transpose();
     Mlp::scale_deltas(data, c_);
     q.accumulate_grads(data);
     tmp_ = k * weight_;   // a plain vector: broadcasting an expression would allocate a temporary
-    Eigen::Map<Eigen::MatrixXf>(pass_.output_grad().data(), B, N) = (soft_.array().colwise() * tmp_.array()).matrix();
-    pass_.backward(q, S);
+    Eigen::Map<Eigen::MatrixXf>(pass_.output_grad().data(), P, N) = (soft_.array().colwise() * tmp_.array()).matrix();
+    pass_.backward(q, S.leftCols(P));
   }
   stats.mean_u = static_cast<double>(det_.u.mean());
   stats.penalty_term = penalty;

@@ -3,8 +3,9 @@
 // is already in data.input(), and with grad = true adds dLoss/dtheta to q.grads() (caller zeroes).
 //   TD  (ddpg, sc):     L = 1/2 mean (Q - y)^2
 //   CSC (reference A1): L = TD + alpha mean_i [Q(s_i,a_i) - T log mean_j exp(Q(s_i,a'_j)/T)]
-//   USC (DESIGN eqs 1-3): L = TD + 1/2 s mean_i ut_i [log sum_j exp z(s_i,a'_j) - z(s_i,a_i)]
-//       z = (Q - mu)/(sigma + eps), ut = log(1+u) (1 + 1{Q > mu}); u, mu, sigma detached.
+//   USC (DESIGN eqs 1-3): L = TD + 1/2 s mean_{i<P} ut_i [log sum_j exp z(s_i,a'_j) - z(s_i,a_i)]
+//       z = (Q - mu)/(sigma + eps), ut = log(1+u) (1 + 1{Q > mu}); u, mu, sigma detached; mu, sigma
+//       over the batch; u and the penalty on the first P samples (usc.penalty_batch; P = B: as written).
 #include <Eigen/Core>
 
 #include "agents/agent.h"
@@ -40,7 +41,7 @@ class CscLoss {
 
 // The quantities USC treats as constants (stop-gradient).
 struct UscDetached {
-  Eigen::VectorXf u;   // per-sample influence, B
+  Eigen::VectorXf u;   // per-sample influence of the P penalty samples
   float mu = 0.0f, sigma = 0.0f;
 };
 
@@ -54,12 +55,14 @@ class UscLoss {
                   UpdateStats& stats, const Eigen::MatrixXf* reference = nullptr,
                   const UscDetached* fixed = nullptr);
   const UscDetached& detached() const { return det_; }
+  int pool() const { return pool_; }
   SharedStatePass& pass() { return pass_; }
   GramInfluence& influence() { return inf_; }
 
  private:
   void compute_u(const Mlp& q, MlpWork& data, const Eigen::MatrixXf* reference);
   float sign_ = 1.0f, z_eps_ = 1e-6f, kappa_ = 0.1f, log_n_ = 0.0f;
+  int pool_ = 0;
   SharedStatePass pass_;
   GramInfluence inf_;
   MlpWork ref_;

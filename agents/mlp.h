@@ -13,6 +13,9 @@ namespace usc {
 
 enum class Head { Linear, Tanh };
 
+// A read-only view of a column-major matrix or a block of whole columns (no copy).
+using ConstMatRef = Eigen::Ref<const Eigen::MatrixXf>;
+
 // Per-batch workspace. a[0] is the input (the caller writes it), a[l] the post-activation of layer l,
 // a[L] the output. delta[l] = dLoss/dz_l for l = 1..L; delta[0] = dLoss/dInput when requested.
 struct MlpWork {

@@ -56,13 +56,13 @@ void Refiner::prepare(const Mlp& q, const AgentConfig& cfg, int batch) {
   inv_std_f_.setOnes(obs_dim_);
 }
 
-double Refiner::mean_deviation(const Mlp& q, const Eigen::MatrixXf& X) {
+double Refiner::mean_deviation(const Mlp& q, const ConstMatRef& X) {
   pool_.input() = X;
   q.forward(pool_);
   return static_cast<double>((pool_.output().row(0) - q_prev_).squaredNorm()) / X.cols();
 }
 
-void Refiner::run(Mlp& q, Adam& opt, const Eigen::MatrixXf& X, const Eigen::VectorXf& u,
+void Refiner::run(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf& u,
                   const RunningStats& obs_stats, UpdateStats& stats) {
   const int B = static_cast<int>(X.cols());
   if (n_ <= 0) { stats.refined = 0; return; }

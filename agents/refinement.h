@@ -1,6 +1,6 @@
 #pragma once
 // USC uncertainty refinement (reference E3), run after each cost-critic update:
-//  1. pool X = the batch, with its influence u (computed by UscLoss on the pre-step critic);
+//  1. pool X = USC's penalty sub-batch, with its influence u (UscLoss, on the pre-step critic);
 //  2. U = top-n by u; confident set C = {u_i <= median(u)} minus U;
 //  3. standardised joint space: observation rows by running mean/std, action rows as they are;
 //  4. for i in U, the k nearest neighbours in C, inverse-distance weights; target
@@ -29,15 +29,15 @@ double refinement_loss(Mlp& q, MlpWork& sub, const Eigen::RowVectorXf& y, MlpWor
 
 class Refiner {
  public:
-  void prepare(const Mlp& q, const AgentConfig& cfg, int batch);
+  void prepare(const Mlp& q, const AgentConfig& cfg, int pool);
   // X: critic inputs of the pool (in_dim x B); u: their influence. Steps q with opt.
-  void run(Mlp& q, Adam& opt, const Eigen::MatrixXf& X, const Eigen::VectorXf& u, const RunningStats& obs_stats,
+  void run(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf& u, const RunningStats& obs_stats,
            UpdateStats& stats);
   const Eigen::RowVectorXf& targets() const { return y_; }   // y_i for the refined samples
   const std::vector<int>& refined() const { return top_; }
 
  private:
-  double mean_deviation(const Mlp& q, const Eigen::MatrixXf& X);
+  double mean_deviation(const Mlp& q, const ConstMatRef& X);
   int obs_dim_ = 0, n_ = 16, k_ = 5, backtracks_ = 5, steps_ = 1;
   double beta_ = 1.0, rho_ = 1e-3;
   MlpWork pool_, sub_;

@@ -17,7 +17,7 @@ void SharedStatePass::prepare(const Mlp& q, int obs_dim, int batch, int n_action
   }
 }
 
-void SharedStatePass::forward(const Mlp& q, const Eigen::MatrixXf& S) {
+void SharedStatePass::forward(const Mlp& q, const ConstMatRef& S) {
   const auto W1 = q.W(1);
   ps_.noalias() = W1.leftCols(obs_dim_) * S;
   ps_.colwise() += q.b(1);
@@ -26,7 +26,7 @@ void SharedStatePass::forward(const Mlp& q, const Eigen::MatrixXf& S) {
   q.forward_from_z1(work_);
 }
 
-void SharedStatePass::backward(Mlp& q, const Eigen::MatrixXf& S) {
+void SharedStatePass::backward(Mlp& q, const ConstMatRef& S) {
   q.backprop(work_, false);
   q.accumulate_grads(work_, 2);
   const auto& d1 = work_.delta[1];

@@ -15,12 +15,12 @@ class SharedStatePass {
   // Actions of the pass: act_dim x (N*B) block of the workspace input, column j*B + i.
   Eigen::Block<Eigen::MatrixXf> actions() { return work_.a[0].bottomRows(act_dim_); }
   // Q at every (state, action) pair into output() (1 x N*B). S: obs_dim x B.
-  void forward(const Mlp& q, const Eigen::MatrixXf& S);
+  void forward(const Mlp& q, const ConstMatRef& S);
   const Eigen::MatrixXf& output() const { return work_.output(); }
   // Set dLoss/dQ per column here before backward.
   Eigen::MatrixXf& output_grad() { return work_.output_grad(); }
   // Accumulates dLoss/dtheta into q.grads() (forward must have run with the same S).
-  void backward(Mlp& q, const Eigen::MatrixXf& S);
+  void backward(Mlp& q, const ConstMatRef& S);
   int batch() const { return batch_; }
   int n_actions() const { return n_; }
 

@@ -14,12 +14,14 @@ namespace usc::test {
 
 // loss(): evaluates the loss at the current contents of `params` (no gradient). Checks `count` random
 // coordinates plus three random directions. Tolerance: |fd - an| <= atol + rtol * max(|fd|, |an|).
+// max_kinks: coordinates allowed to miss because a ReLU pre-activation lies within h of zero (a
+// wrong formula moves most coordinates, a kink one or two).
 inline void expect_gradient_matches(Eigen::VectorXf& params, const Eigen::VectorXf& analytic,
                                     const std::function<double()>& loss, int count = 60, double h = 2e-3,
-                                    double rtol = 2e-2, double atol = 2e-4, uint64_t seed = 7) {
+                                    double rtol = 2e-2, double atol = 2e-4, uint64_t seed = 7, int max_kinks = 0) {
   ASSERT_EQ(params.size(), analytic.size());
   Rng rng(seed);
-  int checked = 0;
+  int checked = 0, misses = 0;
   for (int c = 0; c < count; ++c) {
     const int i = static_cast<int>(rng.below(params.size()));
     const float keep = params(i);
@@ -30,7 +32,8 @@ inline void expect_gradient_matches(Eigen::VectorXf& params, const Eigen::Vector
     params(i) = keep;
     const double fd = (lp - lm) / (2 * h);
     const double an = analytic(i);
-    EXPECT_NEAR(fd, an, atol + rtol * std::max(std::abs(fd), std::abs(an))) << "parameter " << i;
+    const bool ok = std::abs(fd - an) <= atol + rtol * std::max(std::abs(fd), std::abs(an));
+    if (!ok && ++misses > max_kinks) EXPECT_NEAR(fd, an, atol + rtol * std::max(std::abs(fd), std::abs(an))) << "parameter " << i;
     ++checked;
   }
   for (int d = 0; d < 3; ++d) {

@@ -96,6 +96,7 @@ TEST(Losses, UscGradientWithDetachedTermsFixed) {
   for (double sign : {1.0, -1.0}) {
     for (bool lme : {false, true}) {
       Fixture f;
+      f.cfg.usc_penalty_batch = lme ? 6 : 0;   // penalty on a sub-batch of 6 of the 12, or on all
       f.cfg.usc_penalty_sign = sign;
       f.cfg.usc_n_actions = 6;
       f.cfg.usc_log_mean_exp = lme;
@@ -108,6 +109,7 @@ TEST(Losses, UscGradientWithDetachedTermsFixed) {
       f.q.zero_grads();
       loss.evaluate(f.q, f.w, f.S, f.y, true, st);
       ASSERT_GT(st.mean_u, 0.0);
+      ASSERT_EQ(loss.detached().u.size(), lme ? 6 : B);
       const UscDetached fixed = loss.detached();
       const Eigen::VectorXf g = f.q.grads();
       // The same gradient when the detached values are passed in.
@@ -119,7 +121,7 @@ TEST(Losses, UscGradientWithDetachedTermsFixed) {
       test::expect_gradient_matches(f.q.params(), g, [&] {
         f.set_input();
         return loss.evaluate(f.q, f.w, f.S, f.y, false, st, nullptr, &fixed);
-      }, 60, 1e-3);
+      }, 60, 1e-3, 2e-2, 2e-4, 7, 2);   // ~50 ReLU columns per unit: allow two kinks
     }
   }
 }

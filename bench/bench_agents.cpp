@@ -1,0 +1,69 @@
+// Google Benchmark of one agent update (obs 72, act 2, batch 256, one core) for every agent and the
+// two reference sizes, plus the pieces USC adds (Gram influence, random-action pass).
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "agents/actor_critic_agent.h"
+#include "agents/influence.h"
+#include "common/rng.h"
+
+namespace {
+
+std::unique_ptr<usc::ActorCriticAgent> filled_agent(usc::Algo algo, int hidden) {
+  usc::AgentConfig cfg;
+  cfg.algo = algo;
+  cfg.actor_hidden = cfg.critic_hidden = {hidden, hidden};
+  cfg.replay_capacity = 4096;
+  auto agent = std::make_unique<usc::ActorCriticAgent>(cfg, 1);
+  usc::Rng rng(2);
+  std::vector<float> o(72), o2(72), a(2);
+  for (int t = 0; t < 2048; ++t) {
+    for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+    for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
+    agent->random_action(a.data());
+    agent->store(o.data(), a.data(), 0.5f, rng.uniform() < 0.1 ? 1.0f : 0.0f, o2.data(), false);
+  }
+  agent->end_episode(100.0);   // lambda > 0
+  for (int i = 0; i < 5; ++i) agent->update();
+  return agent;
+}
+
+void BM_Update(benchmark::State& state) {
+  const auto algo = static_cast<usc::Algo>(state.range(0));
+  const int hidden = static_cast<int>(state.range(1));
+  auto agent = filled_agent(algo, hidden);
+  for (auto _ : state) benchmark::DoNotOptimize(agent->update());
+  state.SetLabel(std::string(usc::to_string(algo)) + " " + std::to_string(hidden) + "x" + std::to_string(hidden));
+}
+BENCHMARK(BM_Update)
+    ->ArgsProduct({{static_cast<int>(usc::Algo::DDPG), static_cast<int>(usc::Algo::SC), static_cast<int>(usc::Algo::CSC),
+                    static_cast<int>(usc::Algo::USC_NR), static_cast<int>(usc::Algo::USC)},
+                   {64, 256}})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_GramInfluence(benchmark::State& state) {
+  const int hidden = static_cast<int>(state.range(0)), M = static_cast<int>(state.range(1));
+  usc::Rng rng(3);
+  usc::Mlp net({74, hidden, hidden, 1}, usc::Head::Linear);
+  net.init(rng, 3e-3f);
+  usc::MlpWork w;
+  net.prepare(w, M);
+  for (int j = 0; j < M; ++j)
+    for (int i = 0; i < 74; ++i) w.input()(i, j) = static_cast<float>(rng.uniform(-1, 1));
+  net.forward(w);
+  w.output_grad().setOnes();
+  net.backprop(w, false);
+  usc::GramInfluence inf;
+  Eigen::VectorXf u;
+  for (auto _ : state) {
+    inf.build(net, w, M, 0.1);
+    inf.in_reference(u);
+    benchmark::DoNotOptimize(u.data());
+  }
+}
+BENCHMARK(BM_GramInfluence)->ArgsProduct({{64, 256}, {128, 256}})->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
