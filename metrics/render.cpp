@@ -95,7 +95,7 @@ void circle_path(cairo_t* cr, const Mapper& m, double x, double y, double r) {
 }
 
 // The scene on top of a map (filled = layout picture; outlines only over a heatmap).
-void draw_scene(cairo_t* cr, const Mapper& m, const Scene& s, bool filled) {
+void draw_scene(cairo_t* cr, const Mapper& m, const Scene& s, bool filled, bool dark_lines = false) {
   const double lw = std::max(1.0, m.scale() * 0.012);
   cairo_save(cr);
   cairo_rectangle(cr, m.x0, m.y0, m.w, m.h);
@@ -105,7 +105,8 @@ void draw_scene(cairo_t* cr, const Mapper& m, const Scene& s, bool filled) {
   const double dash[] = {6.0, 4.0};
   cairo_set_dash(cr, dash, 2, 0);
   cairo_set_line_width(cr, 1.0);
-  set_rgb(cr, filled ? 0.45 : 0.85, filled ? 0.45 : 0.85, filled ? 0.45 : 0.85);
+  const double grey = filled || dark_lines ? 0.45 : 0.85;
+  set_rgb(cr, grey, grey, grey);
   cairo_rectangle(cr, m.px(s.placement.xmin), m.py(s.placement.ymax), m.px(s.placement.xmax) - m.px(s.placement.xmin),
                   m.py(s.placement.ymin) - m.py(s.placement.ymax));
   cairo_stroke(cr);
@@ -118,7 +119,9 @@ void draw_scene(cairo_t* cr, const Mapper& m, const Scene& s, bool filled) {
         shape_path(cr, m, o.shape, o.pose);
         if (filled) { set_rgb(cr, 0.35, 0.45, 1.0, o.constrained ? 0.55 : 0.2); cairo_fill_preserve(cr); }
         if (!o.constrained) cairo_set_dash(cr, dash, 2, 0);
-        if (filled) set_rgb(cr, 0.1, 0.2, 0.8); else set_rgb(cr, 1, 1, 1);
+        if (filled) set_rgb(cr, 0.1, 0.2, 0.8);
+        else if (dark_lines) set_rgb(cr, 0.15, 0.15, 0.15);
+        else set_rgb(cr, 1, 1, 1);
         cairo_stroke(cr);
         cairo_set_dash(cr, nullptr, 0, 0);
         if (o.moving) {  // the motion's centre
@@ -217,6 +220,7 @@ void draw_axes(cairo_t* cr, const Mapper& m, double font) {
     text(cr, m.x0 - 6, y + 0.35 * font, std::to_string(k), font, 1.0);
   }
   text(cr, m.x0 + m.w, m.y0 + m.h + 4 + 2.2 * font, "x (m)", font, 1.0);
+  text(cr, m.x0 - 6, m.y0 - 0.5 * font, "y (m)", font, 1.0);
 }
 
 // The map's pixels: one image pixel per cell, scaled with nearest-neighbour sampling.
@@ -299,7 +303,7 @@ void draw_panel(cairo_t* cr, double x0, double y0, int w, const Grid& g, const S
   double lo, hi;
   colour_range(g, o, lo, hi);
   draw_cells(cr, m, g, o.cmap, lo, hi);
-  if (scene) draw_scene(cr, m, *scene, false);
+  if (scene) draw_scene(cr, m, *scene, false, o.cmap == Colormap::Diverging);
   draw_axes(cr, m, L.font * 0.85);
   set_rgb(cr, 0.05, 0.05, 0.05);
   text(cr, m.x0 + mw / 2, y0 + 0.7 * L.top, o.title, L.font * 1.1, 0.5, true);

@@ -49,7 +49,7 @@ class HazardField {
   // Which way candidates are found: a bounding-circle loop, FCL's DynamicAABBTree broad phase,
   // or Auto (the tree from kTreeMinHazards hazards on, where it pays; see docs/benchmarks.md).
   enum class BroadPhase { Auto, Linear, Tree };
-  static constexpr int kTreeMinHazards = 48;
+  static constexpr int kTreeMinHazards = 256;
   void set_broad_phase(BroadPhase b);
 
   // Point mode: reproduces the reference's centre-distance rule exactly for circles
