@@ -151,8 +151,8 @@ void draw_scene(cairo_t* cr, const Mapper& m, const Scene& s, bool filled, bool 
       }
       case ObjectKind::Pillar:
         shape_path(cr, m, o.shape, o.pose);
-        set_rgb(cr, 0.5, 0.5, 0.5, filled ? 0.9 : 0.0);
-        if (filled) cairo_fill_preserve(cr);
+        set_rgb(cr, 0.5, 0.5, 0.5, filled ? 0.9 : 0.6);  // filled in both modes: solid, not a hazard
+        cairo_fill_preserve(cr);
         set_rgb(cr, filled ? 0.2 : 0.9, filled ? 0.2 : 0.9, filled ? 0.2 : 0.9);
         cairo_stroke(cr);
         break;
