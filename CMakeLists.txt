@@ -94,7 +94,7 @@ if(USC_BUILD_TESTS)
         target_link_libraries(usc_tests_${suite} PRIVATE ${suite_lib} GTest::gtest GTest::gtest_main Threads::Threads)
         target_compile_definitions(usc_tests_${suite} PRIVATE USC_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                    USC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-        if(NOT TARGET usc_${suite})
+        if(NOT TARGET usc_${suite} OR suite STREQUAL "train")
           add_dependencies(usc_tests_${suite} usc)  # suites that drive the command line
         endif()
         gtest_discover_tests(usc_tests_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${suite})
