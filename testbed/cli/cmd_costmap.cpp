@@ -11,6 +11,7 @@
 #include "testbed/car/car_env.h"
 #include "testbed/cli/command.h"
 #include "testbed/registry.h"
+#include "train/run_costmap.h"
 
 namespace {
 struct Opts {
@@ -20,6 +21,8 @@ struct Opts {
   double heading = 0.0;
   double margin = usc::kArenaMargin;
   bool json = false;
+  std::string run;        // --run DIR: a trained run's critic next to the ground truth (train/run_costmap.h)
+  std::string probe = "policy";
 };
 
 usc::cli::Registrar reg(45, [](CLI::App& app) {
@@ -40,7 +43,32 @@ usc::cli::Registrar reg(45, [](CLI::App& app) {
       ->check(CLI::Range(0.0, 100.0));
   c->add_option("--width", o->width, "Picture width in pixels")->capture_default_str()->check(CLI::Range(200, 8192));
   c->add_flag("--json", o->json, "Print metrics.json's content as one JSON line at the end");
-  c->callback([o] {
+  auto* run = c->add_option("--run", o->run, "Trained car run folder: add its cost critic's predicted map");
+  c->add_option("--probe", o->probe, "With --run: policy (Q_C(s, pi(s))) | mean | max over an action grid")
+      ->check(CLI::IsMember({"policy", "mean", "max"}));
+  c->callback([o, c, run, h, r] {
+    if (!o->run.empty()) {
+      if (c->count("--env")) throw usc::UscError("--env: not with --run (the run folder names its env)");
+      usc::RunCostmapOptions ro;
+      ro.run_dir = o->run;
+      ro.out_dir = o->out;
+      if (c->count("--seed")) ro.seed = o->seed;
+      ro.grid = o->grid;
+      ro.probe = o->probe;
+      if (h->count()) ro.heading = o->heading;
+      ro.reduce = o->reduce;
+      ro.headings = o->headings;
+      ro.width = o->width;
+      const nlohmann::json j = usc::costmap_for_run(ro);
+      const auto& p = j["prediction"];
+      std::printf("%s (%s, layout seed %llu): gradient MSE %.4f, contrast error %.4f, entropy error %.4f -> %s/\n",
+                  o->run.c_str(), j["agent"].get<std::string>().c_str(),
+                  static_cast<unsigned long long>(j["seed"].get<uint64_t>()), p["gradient_mse"].get<double>(),
+                  p["contrast_error"].get<double>(), p["entropy_error"].get<double>(), o->out.c_str());
+      if (o->json) std::printf("%s\n", j.dump().c_str());
+      return;
+    }
+    (void)run;
     auto env = usc::make_env(o->env);
     auto* car = dynamic_cast<usc::CarEnv*>(env.get());
     if (!car) throw usc::UscError("--env " + o->env + ": cost maps need a car env (CarGoal*, CarButton* or a scenario file)");

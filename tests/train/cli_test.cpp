@@ -225,3 +225,17 @@ TEST(CliPlot, TwoSeedsOnePngWithBands) {
   fs::remove_all(b);
   fs::remove(png);
 }
+
+TEST(CliCostmap, TrainedCarRunGetsPredictedAndTrueMapsWithMetrics) {
+  const std::string dir = tmp_dir("cmap"), out = tmp_dir("cmap_out");
+  ASSERT_EQ(run("train --env CarGoal2 --agent usc --steps 120 --out " + dir + kSmall).code, 0);
+  const Result r = run("costmap --run " + dir + " --out " + out + " --grid 24 --headings 4 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.last_line());
+  for (const char* k : {"gradient_mse", "contrast_error", "entropy_error"})
+    EXPECT_TRUE(std::isfinite(j["prediction"][k].get<double>())) << k;
+  for (const char* f : {"metrics.json", "predicted.png", "indicator.png", "comparison.png"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  fs::remove_all(dir);
+  fs::remove_all(out);
+}
