@@ -9,10 +9,6 @@
 #include "testbed/mujoco/half_cheetah_env.h"
 #include "testbed/vector_env.h"
 
-// This suite links only usc_mujoco (one library per suite, CMakeLists.txt); the vector env is part
-// of usc_testbed, which also pulls in the car world and the registry. Its implementation depends
-// on testbed/env.h alone, so the suite compiles it directly.
-#include "testbed/vector_env.cpp"
 
 namespace usc {
 namespace {
