@@ -142,6 +142,11 @@ void CheckpointStore::quarantine(const CheckpointRef& c) const {
 }
 
 std::optional<CheckpointRef> CheckpointStore::latest_good(const std::function<void(const std::string&)>& warn) const {
+  // Half-written checkpoints of killed processes: never complete, never used; remove them.
+  std::error_code ec;
+  if (fs::is_directory(dir_, ec))
+    for (const auto& e : fs::directory_iterator(dir_, ec))
+      if (e.path().filename().string().rfind(".tmp-", 0) == 0) fs::remove_all(e.path(), ec);
   for (const auto& c : list()) {
     const std::string why = verify(c);
     if (why.empty()) return c;

@@ -84,7 +84,8 @@ nlohmann::json resume_run(const std::string& run_dir, std::optional<int64_t> ste
   o.config = rc;
   Trainer t(o, make_env(rc.env_id), make_env(rc.env_id), build_agent(rc));
   const int64_t at = t.restore();
-  if (at >= rc.train.steps)
+  // at == total without final.json: killed while finishing; run() only finishes it.
+  if (at > rc.train.steps || (at == rc.train.steps && fs::exists(run_dir + "/final.json")))
     throw UscError(run_dir + ": the run is already at env step " + std::to_string(at) +
                    (steps ? " (>= --steps " + std::to_string(*steps) + ")"
                           : " (its configured total); pass --steps N with a larger N to continue"));

@@ -563,6 +563,13 @@ nlohmann::json Trainer::finish(const std::string& status, const std::string& mes
 
 nlohmann::json Trainer::run() {
   try {
+    // A checkpoint at step 0: a run killed before its first periodic checkpoint can still resume.
+    if (steps_ == 0 && last_ckpt_step_ < 0) {
+      if (!log_) log_ = std::make_unique<RunLog>(opts_.run_dir);
+      const auto t = Clock::now();
+      checkpoint();
+      times_.checkpoint += secs(Clock::now() - t);
+    }
     run_until(tc_.steps);
     if (stop_requested()) {
       const auto c = checkpoint();

@@ -3,7 +3,12 @@
 // batch 32, short episodes), each run folder complete and finite.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <algorithm>
 #include <array>
@@ -238,4 +243,93 @@ TEST(CliCostmap, TrainedCarRunGetsPredictedAndTrueMapsWithMetrics) {
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   fs::remove_all(dir);
   fs::remove_all(out);
+}
+
+namespace {
+// Starts `usc train ...` as a child process (output to `log`); returns its pid.
+pid_t spawn_train(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    FILE* f = std::freopen(log.c_str(), "w", stdout);
+    (void)f;
+    dup2(fileno(stdout), 2);
+    std::vector<char*> argv;
+    const std::string bin = std::string(USC_BINARY_DIR) + "/usc";
+    argv.push_back(const_cast<char*>(bin.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(bin.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+std::vector<std::string> split_args(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+// Waits until the run has a checkpoint beyond step 0 (or 30 s pass).
+bool wait_for_checkpoint(const std::string& dir) {
+  for (int i = 0; i < 3000; ++i) {
+    std::error_code ec;
+    if (fs::is_directory(dir + "/checkpoints", ec))
+      for (const auto& e : fs::directory_iterator(dir + "/checkpoints", ec))
+        if (e.path().filename().string().rfind("step-", 0) == 0 && e.path().filename() != "step-000000000000")
+          return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+}  // namespace
+
+// Killed with SIGKILL at some moment after its first periodic checkpoint, a run resumes and ends
+// with exactly the parameters of a run never killed (nothing lost beyond the steps since the checkpoint).
+TEST(CliResume, SigkillThenResumeEqualsUninterrupted) {
+  const std::string a = tmp_dir("kill_a"), b = tmp_dir("kill_b");
+  const std::string common = "train --env CarGoal1 --agent sc --steps 1500 --seed 2" + std::string(kSmall);
+  Result r = run(common + " --out " + a);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const pid_t pid = spawn_train(split_args(common + " --out " + b), b + ".log");
+  ASSERT_GT(pid, 0);
+  const bool ckpt = wait_for_checkpoint(b);
+  kill(pid, SIGKILL);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(ckpt) << usc::read_file(b + ".log");
+  r = run("resume --run " + b + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto fb = nlohmann::json::parse(r.last_line());
+  const auto fa = nlohmann::json::parse(usc::read_file(a + "/final.json"));
+  EXPECT_EQ(fb["total_env_steps"], 1500);
+  EXPECT_EQ(fb["parameter_hash"], fa["parameter_hash"]);
+  EXPECT_EQ(fb["episodes"], fa["episodes"]);
+  fs::remove_all(a);
+  fs::remove_all(b);
+  fs::remove(b + ".log");
+}
+
+TEST(CliResume, SigintStopsWithACheckpointAndAResumeHint) {
+  const std::string b = tmp_dir("int_b");
+  const std::string common = "train --env CarGoal1 --agent sc --steps 1000000 --seed 2" + std::string(kSmall);
+  const pid_t pid = spawn_train(split_args(common + " --out " + b), b + ".log");
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for_checkpoint(b));
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 2);
+  const std::string log = usc::read_file(b + ".log");
+  EXPECT_NE(log.find("usc: error: interrupted at env step "), std::string::npos) << log;
+  EXPECT_NE(log.find("continue with: usc resume --run " + b), std::string::npos) << log;
+  const auto f = nlohmann::json::parse(usc::read_file(b + "/final.json"));
+  EXPECT_EQ(f["status"], "interrupted");
+  const std::string ck = f["checkpoint"];
+  EXPECT_NE(ck.find("step-"), std::string::npos);
+  EXPECT_TRUE(fs::exists(ck + "/MANIFEST.json"));
+  fs::remove_all(b);
+  fs::remove(b + ".log");
 }
