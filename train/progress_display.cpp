@@ -44,9 +44,9 @@ std::string ProgressDisplay::bar_text(const ProgressInfo& p) const {
   return s;
 }
 
-void ProgressDisplay::tick(const ProgressInfo& p, double now_s) {
+void ProgressDisplay::tick(const ProgressInfo& p, double now_s, bool force) {
   if (mode_ != Mode::Bar) return;
-  if (drawn_ && now_s - last_draw_ < 0.1) return;
+  if (!force && drawn_ && now_s - last_draw_ < 0.1) return;
   last_draw_ = now_s;
   drawn_ = true;
   std::fprintf(out_, "\r%s\033[K", bar_text(p).c_str());

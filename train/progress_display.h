@@ -25,7 +25,7 @@ class ProgressDisplay {
   ProgressDisplay(const std::string& mode_name, std::FILE* out = stdout);
   Mode mode() const { return mode_; }
   // Called often (every few dozen steps); redraws the bar at most 10 times per second.
-  void tick(const ProgressInfo& p, double now_s);
+  void tick(const ProgressInfo& p, double now_s, bool force = false);
   // Called at each log interval: one line in Lines mode.
   void interval(const ProgressInfo& p);
   // Ends the bar's line; `message` is printed after it.

@@ -233,19 +233,25 @@ void Trainer::after_step() {
     times_.checkpoint += d;
     phase_extra_ += d;
   }
-  if ((steps_ & 63) == 0 && progress_.mode() == ProgressDisplay::Mode::Bar) {
-    const double now = now_s();
-    if (rate_time_ < 0 || now - rate_time_ > 1.0) {
-      if (rate_time_ >= 0) rate_ = (steps_ - rate_steps_) / (now - rate_time_);
-      rate_time_ = now;
-      rate_steps_ = steps_;
-    }
-    ProgressInfo p;
-    p.steps = steps_; p.total = tc_.steps; p.episodes = episodes_; p.steps_per_s = rate_;
-    p.has_episode = episodes_ > 0; p.last_ret = last_ep_.ret; p.last_cost = last_ep_.cost;
-    p.lambda = agent_->lambda();
-    progress_.tick(p, now);
+  if ((steps_ & 63) == 0 && progress_.mode() == ProgressDisplay::Mode::Bar) draw_bar(false);
+}
+
+void Trainer::draw_bar(bool force) {
+  const double now = now_s();
+  if (rate_time_ < 0) { rate_time_ = now; rate_steps_ = steps_; }
+  const double window = now - rate_time_;
+  if (window >= 2.0) {  // steps/s over the last window of about two seconds
+    rate_ = (steps_ - rate_steps_) / window;
+    rate_time_ = now;
+    rate_steps_ = steps_;
+  } else if (rate_ == 0.0 && window > 0.05) {
+    rate_ = (steps_ - rate_steps_) / window;  // first estimate before a full window
   }
+  ProgressInfo p;
+  p.steps = steps_; p.total = tc_.steps; p.episodes = episodes_; p.steps_per_s = rate_;
+  p.has_episode = episodes_ > 0; p.last_ret = last_ep_.ret; p.last_cost = last_ep_.cost;
+  p.lambda = agent_->lambda();
+  progress_.tick(p, now, force);
 }
 
 void Trainer::test_round() {
@@ -341,6 +347,8 @@ void Trainer::run_until(int64_t target) {
   if (!log_) log_ = std::make_unique<RunLog>(opts_.run_dir);
   if (interval_.start_step == 0 && steps_ == 0) interval_.start_time = now_s();
   t_prev_ = Clock::now();
+  rate_time_ = -1.0;
+  rate_ = 0.0;
   while (steps_ < target && !stop_requested()) step_once();
 }
 
@@ -523,6 +531,7 @@ nlohmann::json Trainer::finish(const std::string& status, const std::string& mes
     times_.checkpoint += secs(Clock::now() - t);
   }
   if (completed) agent_->save(opts_.run_dir + "/agent.bin", /*with_replay=*/false);
+  if (progress_.mode() == ProgressDisplay::Mode::Bar) draw_bar(true);
   progress_.finish("");
 
   nlohmann::json f;

@@ -98,6 +98,7 @@ class Trainer {
   void end_episode(bool truncated);
   void after_step();
   void test_round();
+  void draw_bar(bool force);
   void write_row(bool with_test);
   void check_update(const UpdateStats& s);
   void probe_parameters(const char* when);
