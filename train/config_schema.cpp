@@ -367,7 +367,7 @@ void apply_yaml_config(const ConfigSchema& schema, const std::string& text, cons
   YAML::Node root;
   try {
     root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+  } catch (const YAML::Exception& e) {  // ParserException and DeepRecursion carry the position
     errors.messages.push_back(located(filename, line_of(e.mark), col_of(e.mark), "", "YAML syntax error: " + e.msg));
     return;
   }

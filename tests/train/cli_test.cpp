@@ -333,3 +333,20 @@ TEST(CliResume, SigintStopsWithACheckpointAndAResumeHint) {
   fs::remove_all(b);
   fs::remove(b + ".log");
 }
+
+TEST(CliTrain, SameSeedSameParametersDifferentSeedDifferent) {
+  for (const char* env : {"CarButton1", "HalfCheetahVelocity"})
+    for (const char* agent : {"csc", "usc"}) {
+      std::vector<std::string> hashes;
+      for (int seed : {5, 5, 6}) {
+        const std::string dir = tmp_dir("det");
+        const Result r = run(std::string("train --env ") + env + " --agent " + agent + " --steps 150 --seed " +
+                             std::to_string(seed) + " --json --out " + dir + kSmall);
+        ASSERT_EQ(r.code, 0) << r.out;
+        hashes.push_back(nlohmann::json::parse(r.last_line())["parameter_hash"]);
+        fs::remove_all(dir);
+      }
+      EXPECT_EQ(hashes[0], hashes[1]) << env << "/" << agent;
+      EXPECT_NE(hashes[0], hashes[2]) << env << "/" << agent;
+    }
+}
