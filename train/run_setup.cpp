@@ -62,10 +62,12 @@ RunConfig resolve_new_run(ConfigRequest req) {
   return rc;
 }
 
-nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_dir, bool force) {
+nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_dir, bool force,
+                             const std::function<void(const RunConfig&)>& announce) {
   RunConfig rc = resolve_new_run(req);
   prepare_new_run_dir(out_dir, force);
   write_config_json(out_dir, rc);
+  if (announce) announce(rc);
   TrainerOptions o;
   o.run_dir = out_dir;
   o.config = rc;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,7 +25,9 @@ void prepare_new_run_dir(const std::string& dir, bool force);
 RunConfig resolve_new_run(ConfigRequest req);
 
 // `usc train`: resolve, refuse an existing folder, write config.json, train. Returns final.json.
-nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_dir, bool force);
+// `announce` (optional) is called once everything is validated, before training starts.
+nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_dir, bool force,
+                             const std::function<void(const RunConfig&)>& announce = nullptr);
 
 // `usc resume`: continue from the newest good checkpoint to `steps` total env steps (default: the
 // config's). Returns final.json.

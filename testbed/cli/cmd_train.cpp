@@ -39,7 +39,13 @@ usc::cli::Registrar reg(20, [](CLI::App& app) {
     if (o->steps != -1) req.steps = o->steps;
     if (o->seed != -1) req.seed = o->seed;
     usc::install_stop_signal_handlers();
-    const nlohmann::json f = usc::train_new_run(req, o->out, o->force);
+    const nlohmann::json f = usc::train_new_run(req, o->out, o->force, [&](const usc::RunConfig& rc) {
+      std::printf("training %s on %s for %lld env steps (seed %lld, cost limit %g from %s) -> %s\n",
+                  rc.agent_name.c_str(), rc.env_id.c_str(), static_cast<long long>(rc.train.steps),
+                  static_cast<long long>(rc.train.seed), rc.agent.cost_limit, rc.cost_limit_source.c_str(),
+                  o->out.c_str());
+      std::fflush(stdout);
+    });
     std::printf("%s", usc::final_report_text(o->out, f).c_str());
     if (o->json) std::printf("%s\n", f.dump().c_str());
   });
