@@ -15,16 +15,17 @@ double actor_loss(Mlp& actor, MlpWork& aw, const Mlp& qr, const Mlp& qc, MlpWork
   double loss = -static_cast<double>(qw.output().sum());
   if (grad) {
     qw.output_grad().setConstant(-scale / B);
-    qr.backprop(qw, true);
-    aw.output_grad() = qw.delta[0].bottomRows(M);
+    qr.backprop(qw, false);
+    // Only the action rows of dL/d[s; a] are needed: W_1's action columns, not the whole input.
+    aw.output_grad().noalias() = qr.W(1).rightCols(M).transpose() * qw.delta[1];
   }
   if (with_cost) {   // also at lambda = 0, so that the cost of an update does not depend on lambda
     qc.forward(qw);
     loss += lambda * static_cast<double>(qw.output().sum());
     if (grad) {
       qw.output_grad().setConstant(lambda * scale / B);
-      qc.backprop(qw, true);
-      aw.output_grad() += qw.delta[0].bottomRows(M);
+      qc.backprop(qw, false);
+      aw.output_grad().noalias() += qc.W(1).rightCols(M).transpose() * qw.delta[1];
     }
   }
   if (grad) actor.backward(aw, false);

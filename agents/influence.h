@@ -12,7 +12,9 @@ namespace usc {
 
 class GramInfluence {
  public:
-  using Scalar = double;   // the M x M solve in double: float Cholesky loses ~1e-4 at M = 256
+  // The M x M solve in float: delta = kappa tr(K)/M bounds cond(K + delta I) by 1 + M/kappa, and the
+  // diagonal of the inverse then comes out to ~1e-6 relative (checked against double in the tests).
+  using Scalar = float;
   using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
   // Builds K from the first m columns of `ref` (a workspace after forward + unit-upstream backprop,
@@ -32,7 +34,7 @@ class GramInfluence {
   int m_ = 0;
   double delta_ = 0.0, trace_ = 0.0;
   Eigen::MatrixXf ee_, aa_, eq_, aq_;   // per-layer products (float GEMMs): reference, query
-  Mat K_, inv_, cross_;
+  Mat K_, inv_, cross_, tmp_;
   Eigen::VectorXd gnorm_;
   Eigen::LLT<Mat> llt_;
 };

@@ -67,7 +67,7 @@ TEST_P(InfluenceTest, GramTrickMatchesDenseSolve) {
     inf.build(net, rw, M, kappa);
     // K equals G G^T.
     const Eigen::MatrixXd K = brute.G * brute.G.transpose();
-    EXPECT_LT((inf.gram() - K).norm() / K.norm(), 1e-5);
+    EXPECT_LT((inf.gram().cast<double>() - K).norm() / K.norm(), 1e-5);
     EXPECT_NEAR(inf.delta() / brute.delta, 1.0, 1e-5);
     Eigen::VectorXf u;
     inf.in_reference(u);
