@@ -63,7 +63,7 @@ struct AgentConfig {
 
   // USC and USC-NR (DESIGN.md eqs. 1-3, reference C and E).
   double usc_penalty_sign = 1.0;    // +1: the term as written (lowers Q_C at random actions); -1: flipped
-  int usc_penalty_batch = 128;      // P: the first min(P, batch) samples get u and the penalty; 0 = all
+  int usc_penalty_batch = 64;       // P: the first min(P, batch) samples get u and the penalty; 0 = all
   int usc_n_actions = 4;            // random actions per state in the logsumexp
   bool usc_log_mean_exp = false;    // subtract log N (a constant: changes the reported value only)
   double usc_kappa = 0.1;           // delta = kappa * tr(K) / M
@@ -71,7 +71,7 @@ struct AgentConfig {
   std::string usc_reference = "batch";  // batch: in-reference u on the batch; replay: query form
   int usc_reference_size = 512;     // M when usc_reference = replay
   // Refinement (usc only, reference E3).
-  int usc_refine_n = 16;            // top-n uncertain samples of the batch
+  int usc_refine_n = 8;             // top-n uncertain samples of the penalty sub-batch (12.5%)
   int usc_refine_k = 5;             // nearest confident neighbours
   double usc_refine_beta = 1.0;     // function-space trust-region weight
   double usc_refine_rho = 1e-3;     // backtrack until mean (Q - Q_prev)^2 <= rho

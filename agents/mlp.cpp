@@ -69,7 +69,7 @@ void Mlp::backprop(MlpWork& w, bool input_grad) const {
   for (int l = L; l >= 1; --l) {
     if (l == 1 && !input_grad) break;
     w.delta[l - 1].noalias() = W(l).transpose() * w.delta[l];
-    if (l > 1) w.delta[l - 1].array() *= (w.a[l - 1].array() > 0.0f).cast<float>();
+    if (l > 1) w.delta[l - 1] = (w.a[l - 1].array() > 0.0f).select(w.delta[l - 1], 0.0f);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include "common/rng.h"
@@ -26,7 +27,13 @@ UpdateBenchResult bench_updates(const AgentConfig& config, double min_seconds, i
   agent->end_episode(2.0 * cfg.cost_limit + 1.0);   // lambda > 0, as in a constrained run
   for (int i = 0; i < warmup; ++i) agent->update();
   using clock = std::chrono::steady_clock;
+  auto cpu_now = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
   UpdateBenchResult r;
+  const double c0 = cpu_now();
   const auto t0 = clock::now();
   double elapsed = 0.0;
   do {
@@ -34,6 +41,7 @@ UpdateBenchResult bench_updates(const AgentConfig& config, double min_seconds, i
     ++r.updates;
     elapsed = std::chrono::duration<double>(clock::now() - t0).count();
   } while (elapsed < min_seconds || r.updates < min_updates);
+  r.cpu_ms_per_update = 1e3 * (cpu_now() - c0) / static_cast<double>(r.updates);
   r.seconds = elapsed;
   r.updates_per_s = r.updates / elapsed;
   r.ms_per_update = 1e3 * elapsed / r.updates;

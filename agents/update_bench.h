@@ -11,7 +11,8 @@ struct UpdateBenchResult {
   int64_t updates = 0;
   double seconds = 0.0;
   double updates_per_s = 0.0;
-  double ms_per_update = 0.0;
+  double ms_per_update = 0.0;       // wall clock
+  double cpu_ms_per_update = 0.0;   // this thread's CPU time (less sensitive to a busy machine)
 };
 
 // Fills the replay with max(4 batch, 2000) random transitions (cost 1 in 10% of them), runs `warmup`

@@ -43,14 +43,16 @@ void run(const Options& o) {
   }
   usc::validate(cfg);
   const usc::UpdateBenchResult r = usc::bench_updates(cfg, o.seconds);
-  std::printf("agent %s hidden %s batch %d obs %d act %d: %.1f updates/s, %.3f ms/update (%lld updates in %.2f s)\n",
-              usc::to_string(cfg.algo), o.hidden.c_str(), cfg.batch, cfg.obs_dim, cfg.act_dim, r.updates_per_s,
-              r.ms_per_update, static_cast<long long>(r.updates), r.seconds);
+  std::printf(
+      "agent %s hidden %s batch %d obs %d act %d: %.1f updates/s, %.3f ms/update wall, %.3f ms/update CPU "
+      "(%lld updates in %.2f s)\n",
+      usc::to_string(cfg.algo), o.hidden.c_str(), cfg.batch, cfg.obs_dim, cfg.act_dim, r.updates_per_s, r.ms_per_update,
+      r.cpu_ms_per_update, static_cast<long long>(r.updates), r.seconds);
   if (o.json) {
     nlohmann::json j = {{"agent", usc::to_string(cfg.algo)}, {"hidden", cfg.critic_hidden}, {"batch", cfg.batch},
                         {"obs", cfg.obs_dim},   {"act", cfg.act_dim},   {"updates", r.updates},
                         {"seconds", r.seconds}, {"updates_per_s", r.updates_per_s},
-                        {"ms_per_update", r.ms_per_update}};
+                        {"ms_per_update", r.ms_per_update}, {"cpu_ms_per_update", r.cpu_ms_per_update}};
     std::printf("%s\n", j.dump().c_str());
   }
 }
