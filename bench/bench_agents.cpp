@@ -64,6 +64,19 @@ void BM_GramInfluence(benchmark::State& state) {
 }
 BENCHMARK(BM_GramInfluence)->ArgsProduct({{64, 256}, {128, 256}})->Unit(benchmark::kMicrosecond);
 
+// Calibration: raw Eigen float GEMM (h x h) * (h x 256), the unit the update is made of. Compare its
+// GFLOP/s with DESIGN.md's 140 GFLOP/s anchor to tell a slow update from a busy machine.
+void BM_Gemm(benchmark::State& state) {
+  const int h = static_cast<int>(state.range(0));
+  Eigen::MatrixXf W = Eigen::MatrixXf::Random(h, h), A = Eigen::MatrixXf::Random(h, 256), Z(h, 256);
+  for (auto _ : state) {
+    Z.noalias() = W * A;
+    benchmark::DoNotOptimize(Z.data());
+  }
+  state.counters["GFLOP/s"] = benchmark::Counter(2.0 * h * h * 256, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Gemm)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
