@@ -238,6 +238,23 @@ TEST(Trainer, DamagedCheckpointFallsBackToThePreviousOne) {
   fs::remove_all(dir);
 }
 
+TEST(Trainer, TruncatedCheckpointFallsBackToo) {
+  const std::string dir = fresh_dir("truncated");
+  auto rig = make_rig(dir, fake_config(200));
+  rig->trainer->run();
+  CheckpointStore store(dir);
+  const auto cks = store.list();
+  ASSERT_EQ(cks.size(), 2u);
+  fs::resize_file(cks[0].dir + "/trainer.json", 10);  // a write cut short
+  auto r2 = make_rig(dir, fake_config(300));
+  EXPECT_EQ(r2->trainer->restore(), 100);
+  ASSERT_EQ(r2->warnings.size(), 1u);
+  EXPECT_NE(r2->warnings[0].find("trainer.json has 10 bytes, manifest says"), std::string::npos) << r2->warnings[0];
+  r2->trainer->run();  // and the run completes from there
+  EXPECT_EQ(r2->trainer->steps(), 300);
+  fs::remove_all(dir);
+}
+
 TEST(Trainer, NoUsableCheckpointIsAClearError) {
   const std::string dir = fresh_dir("nockpt");
   auto rig = make_rig(dir, fake_config(100));
