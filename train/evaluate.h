@@ -34,7 +34,8 @@ class Evaluator {
  public:
   Evaluator(int obs_dim, int act_dim, int max_episodes);
   // Runs `episodes` episodes (at most `max_steps` steps each; 0 = the env's limit). Throws
-  // UscError if an action or observation is non-finite. The figures of each episode go to `out`.
+  // DivergenceError if an action, observation, reward or cost is non-finite; episodes() then holds
+  // the figures of each episode.
   EvalSummary run(Env& env, Agent& agent, uint64_t master_seed, uint64_t stream, int episodes, int max_steps);
   const std::vector<EpisodeFigures>& episodes() const { return figures_; }
   int64_t env_steps() const { return env_steps_; }
