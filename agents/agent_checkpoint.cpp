@@ -129,6 +129,12 @@ void ActorCriticAgent::load(const std::string& path) {
   next.lagrange_.count_ = static_cast<int>(r.i64("lambda"));
   next.lagrange_.pos_ = static_cast<int>(r.i64("lambda"));
   r.doubles(next.lagrange_.ring_.data(), static_cast<int64_t>(next.lagrange_.ring_.size()), "lambda.window");
+  // Range checks: a corrupt counter must be an error here, not an out-of-bounds write later.
+  const int window = static_cast<int>(next.lagrange_.ring_.size());
+  if (!(next.lagrange_.lambda_ >= 0.0) || next.lagrange_.count_ < 0 || next.lagrange_.pos_ < 0 ||
+      next.lagrange_.pos_ >= window)
+    r.fail("lambda", "corrupt multiplier state (lambda " + std::to_string(next.lagrange_.lambda_) + ", position " +
+                         std::to_string(next.lagrange_.pos_) + " of window " + std::to_string(window) + ")");
   r.tag("rng");
   Rng::State rs;
   for (auto& v : rs.s) v = r.u64("rng");
@@ -141,8 +147,12 @@ void ActorCriticAgent::load(const std::string& path) {
   next.updates_ = r.i64("counters");
   next.activations_ = r.i64("counters");
   next.fallbacks_ = r.i64("counters");
+  if (next.updates_ < 0 || next.activations_ < 0 || next.fallbacks_ < 0) r.fail("counters", "negative counter");
+  for (const Adam* a : {&next.actor_opt_, &next.qr_opt_, &next.qc_opt_, &next.refine_opt_})
+    if (a->t < 0) r.fail("adam", "negative step count");
   r.tag("obs_stats");
   next.obs_stats_.n = r.i64("obs_stats");
+  if (next.obs_stats_.n < 0) r.fail("obs_stats", "negative sample count");
   r.doubles(next.obs_stats_.mean.data(), next.obs_stats_.mean.size(), "obs_stats");
   r.doubles(next.obs_stats_.m2.data(), next.obs_stats_.m2.size(), "obs_stats");
   r.tag("replay");

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include <unistd.h>
@@ -183,6 +184,20 @@ TEST(Checkpoint, WithoutReplayAndErrors) {
   const uint64_t before = b->parameter_hash();
   EXPECT_THROW(b->load(path), UscError);
   EXPECT_EQ(b->parameter_hash(), before);
+  // A corrupt lambda-window position is refused at load (it would index past the window later).
+  std::string bad = data;
+  const std::string tag = std::string("\x06\0\0\0", 4) + "lambda";
+  const size_t at = bad.find(tag);
+  ASSERT_NE(at, std::string::npos);
+  const int64_t huge = 1 << 20;
+  std::memcpy(&bad[at + tag.size() + 16], &huge, 8);   // after lambda (f64) and count (i64)
+  write_file_atomic(path, bad);
+  try {
+    b->load(path);
+    ADD_FAILURE() << "corrupt window position accepted";
+  } catch (const UscError& e) {
+    EXPECT_NE(std::string(e.what()).find("lambda"), std::string::npos) << e.what();
+  }
   write_file_atomic(path, "hello");
   EXPECT_THROW(b->load(path), UscError);
   std::remove(path.c_str());
