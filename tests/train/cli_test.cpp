@@ -18,6 +18,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -163,6 +164,23 @@ TEST(CliTrain, BadInputIsOneLineAndNothingIsWritten) {
     EXPECT_EQ(r.out.find("usc: error: "), 0u) << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
     EXPECT_FALSE(fs::exists(dir)) << c.args;
+  }
+}
+
+// Mid-episode stops on the MuJoCo tasks too (the episode prefix is replayed on a fresh env).
+TEST(CliResume, MidEpisodeResumeIsExactOnMujocoTasks) {
+  for (const auto& [env, agent] : {std::pair<const char*, const char*>{"FetchReachSafe", "csc"},
+                                   std::pair<const char*, const char*>{"HalfCheetahVelocity", "usc-nr"}}) {
+    const std::string a = tmp_dir("mres_a"), b = tmp_dir("mres_b");
+    const std::string common = std::string(" --env ") + env + " --agent " + agent + " --seed 3" + kSmall;
+    ASSERT_EQ(run("train --steps 330" + common + " --out " + a).code, 0);
+    ASSERT_EQ(run("train --steps 170" + common + " --out " + b).code, 0);
+    const Result r = run("resume --run " + b + " --steps 330 --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(nlohmann::json::parse(r.last_line())["parameter_hash"],
+              nlohmann::json::parse(usc::read_file(a + "/final.json"))["parameter_hash"]) << env << "/" << agent;
+    fs::remove_all(a);
+    fs::remove_all(b);
   }
 }
 
