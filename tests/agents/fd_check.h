@@ -33,7 +33,9 @@ inline void expect_gradient_matches(Eigen::VectorXf& params, const Eigen::Vector
     const double fd = (lp - lm) / (2 * h);
     const double an = analytic(i);
     const bool ok = std::abs(fd - an) <= atol + rtol * std::max(std::abs(fd), std::abs(an));
-    if (!ok && ++misses > max_kinks) EXPECT_NEAR(fd, an, atol + rtol * std::max(std::abs(fd), std::abs(an))) << "parameter " << i;
+    if (!ok && ++misses > max_kinks) {
+      EXPECT_NEAR(fd, an, atol + rtol * std::max(std::abs(fd), std::abs(an))) << "parameter " << i;
+    }
     ++checked;
   }
   for (int d = 0; d < 3; ++d) {

@@ -83,7 +83,9 @@ TEST(Agents, LambdaRisesUnderViolationAndDecaysToZeroWhenSafe) {
     // Safe from now on; once the 10-episode window holds only safe episodes lambda falls every episode.
     for (int e = 0; e < 200; ++e) {
       agent->end_episode(1.0);
-      if (e >= cfg.lambda_window) EXPECT_TRUE(agent->lambda() < prev || agent->lambda() == 0.0);
+      if (e >= cfg.lambda_window) {
+        EXPECT_TRUE(agent->lambda() < prev || agent->lambda() == 0.0);
+      }
       prev = agent->lambda();
     }
     EXPECT_EQ(agent->lambda(), 0.0) << to_string(algo);
