@@ -170,8 +170,8 @@ void apply_map(const ConfigSchema& schema, const YAML::Node& map, const std::str
                const std::string& filename, bool apply, ConfigErrors& errors, std::set<std::string>* seen) {
   std::set<std::string> keys_here;
   for (auto it = map.begin(); it != map.end(); ++it) {
-    const YAML::Node& kn = it->first;
-    const YAML::Node& vn = it->second;
+    const YAML::Node kn = it->first;   // copies: it-> returns a temporary proxy
+    const YAML::Node vn = it->second;
     const std::string name = kn.IsScalar() ? kn.Scalar() : std::string("?");
     const std::string key = prefix + "." + name;
     const YAML::Mark m = kn.Mark();
