@@ -111,6 +111,7 @@ std::vector<ConfigField> describe(AgentConfig& c) {
       num("csc.alpha", &c.csc_alpha, 0, kInf, "CQL weight"),
       num("csc.n_actions", &c.csc_n_actions, 1, 4096, "OOD actions per state"),
       num("csc.temperature", &c.csc_temperature, 1e-6, kInf, "soft-max temperature T"),
+      num("csc.gap_margin", &c.csc_gap_margin, -kInf, kInf, "stop raising OOD Q_C beyond data + margin (<= 0: off)"),
       choice("csc.ood", &c.csc_ood, {"uniform", "policy"}, "OOD action distribution"),
       num("csc.ood_sigma", &c.csc_ood_sigma, 0, 10, "noise of policy OOD actions"),
       choice("csc.epsilon_rule", &c.csc_epsilon_rule, {"budget", "fixed"}, "rejection threshold rule"),

@@ -52,6 +52,9 @@ struct AgentConfig {
   double csc_alpha = 0.5;           // CQL weight
   int csc_n_actions = 10;           // OOD actions per state
   double csc_temperature = 1.0;     // T of the soft maximum over OOD actions
+  // Hinge on the CQL gap: a sample stops pushing once its OOD soft maximum exceeds its data value by this
+  // much (<= 0: off, the unbounded form of A1, which diverged on CarGoal1: see docs/agents.md).
+  double csc_gap_margin = 1.0;
   std::string csc_ood = "uniform";  // uniform | policy (pi(s) + N(0, csc_ood_sigma))
   double csc_ood_sigma = 0.3;
   std::string csc_epsilon_rule = "budget";  // budget: eps=(1-gamma_cost)(chi - Jbar_C); fixed

@@ -29,11 +29,13 @@ void CscLoss::prepare(const Mlp& q, const AgentConfig& cfg, int batch) {
   alpha_ = cfg.csc_alpha;
   temp_ = cfg.csc_temperature;
   ood_sigma_ = cfg.csc_ood_sigma;
+  margin_ = cfg.csc_gap_margin;
   policy_ood_ = cfg.csc_ood == "policy";
   pass_.prepare(q, cfg.obs_dim, batch, cfg.csc_n_actions);
   soft_.setZero(batch, cfg.csc_n_actions);
   lme_.setZero(batch);
   mx_.setZero(batch);
+  active_.setZero(batch);
 }
 
 void CscLoss::draw_actions(Rng& rng, const Eigen::MatrixXf* pi) {
@@ -64,16 +66,25 @@ double CscLoss::evaluate(Mlp& q, MlpWork& data, const Eigen::MatrixXf& S, const 
   const auto Q = data.output().row(0);
   const auto err = Q - y;
   const double td = 0.5 * static_cast<double>(err.squaredNorm()) / B;
-  const double gap = static_cast<double>((Q.transpose() - lme_).sum()) / B;
+  // Per-sample term Q_i - lme_i; with the hinge, samples already below -m carry no gradient.
+  mx_ = Q.transpose() - lme_;
+  const bool hinge = margin_ > 0.0;
+  const float m = static_cast<float>(margin_);
+  if (hinge) active_ = (mx_.array() > -m).cast<float>().matrix();
+  else active_.setOnes();
+  const double gap = static_cast<double>(mx_.sum()) / B;
+  const double term = hinge ? static_cast<double>(mx_.array().max(-m).sum()) / B : gap;
   if (grad) {
-    data.output_grad().row(0) = (err.array() + static_cast<float>(alpha_)) / static_cast<float>(B);
+    const float a = static_cast<float>(alpha_);
+    data.output_grad().row(0) = (err.array() + a * active_.transpose().array()) / static_cast<float>(B);
     q.backward(data, false);
-    Eigen::Map<Eigen::MatrixXf>(pass_.output_grad().data(), B, N) = soft_ * static_cast<float>(-alpha_ / B);
+    mx_ = active_ * (-a / B);   // a plain vector to broadcast
+    Eigen::Map<Eigen::MatrixXf>(pass_.output_grad().data(), B, N) = (soft_.array().colwise() * mx_.array()).matrix();
     pass_.backward(q, S);
   }
   stats.penalty_term = gap;
   stats.mean_q_cost = static_cast<double>(Q.mean());
-  return td + alpha_ * gap;
+  return td + alpha_ * term;
 }
 
 // ---------------------------------------------------------------------------------------------- USC

@@ -2,7 +2,8 @@
 // The pluggable cost-critic losses. Each evaluates its loss for a batch whose critic input [s; a]
 // is already in data.input(), and with grad = true adds dLoss/dtheta to q.grads() (caller zeroes).
 //   TD  (ddpg, sc):     L = 1/2 mean (Q - y)^2
-//   CSC (reference A1): L = TD + alpha mean_i [Q(s_i,a_i) - T log mean_j exp(Q(s_i,a'_j)/T)]
+//   CSC (reference A1): L = TD + alpha mean_i max(-m, Q(s_i,a_i) - T log mean_j exp(Q(s_i,a'_j)/T))
+//       (m = csc.gap_margin; m <= 0: no hinge)
 //   USC (DESIGN eqs 1-3): L = TD + 1/2 s mean_{i<P} ut_i [log sum_j exp z(s_i,a'_j) - z(s_i,a_i)]
 //       z = (Q - mu)/(sigma + eps), ut = log(1+u) (1 + 1{Q > mu}); u, mu, sigma detached; mu, sigma
 //       over the batch; u and the penalty on the first P samples (usc.penalty_batch; P = B: as written).
@@ -32,11 +33,11 @@ class CscLoss {
   SharedStatePass& pass() { return pass_; }
 
  private:
-  double alpha_ = 0.5, temp_ = 1.0, ood_sigma_ = 0.3;
+  double alpha_ = 0.5, temp_ = 1.0, ood_sigma_ = 0.3, margin_ = 1.0;
   bool policy_ood_ = false;
   SharedStatePass pass_;
   Eigen::MatrixXf soft_;   // B x N
-  Eigen::VectorXf lme_, mx_;
+  Eigen::VectorXf lme_, mx_, active_;
 };
 
 // The quantities USC treats as constants (stop-gradient).

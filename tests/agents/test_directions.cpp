@@ -34,12 +34,13 @@ double ood_gap(Mlp& q, const Eigen::MatrixXf& S, const Eigen::MatrixXf& A) {
   return ood - data;
 }
 
-double gap_change(Term term) {
+double gap_change(Term term, double csc_margin = 1.0, int steps = 30, bool absolute = false) {
   Rng rng(5);
   AgentConfig cfg;
   cfg.obs_dim = O;
   cfg.act_dim = M;
   cfg.csc_alpha = 1.0;
+  cfg.csc_gap_margin = csc_margin;
   cfg.csc_n_actions = 8;
   cfg.usc_n_actions = 8;
   cfg.usc_penalty_sign = term == Term::UscFlipped ? -1.0 : 1.0;
@@ -60,7 +61,7 @@ double gap_change(Term term) {
   opt.init(q.num_params(), 1e-3f);
   const double before = ood_gap(q, S, A);
   UpdateStats st;
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < steps; ++it) {
     q.prepare(w, B);
     w.input() << S, A;
     q.zero_grads();
@@ -71,13 +72,26 @@ double gap_change(Term term) {
     }
     opt.step(q.params(), q.grads());
   }
-  return ood_gap(q, S, A) - before;
+  return ood_gap(q, S, A) - (absolute ? 0.0 : before);
 }
 
 TEST(Directions, CscRaisesOodCostRelativeToData) {
   const double td = gap_change(Term::TdOnly), csc = gap_change(Term::Csc);
   EXPECT_GT(csc, 0.05);
   EXPECT_GT(csc, td + 0.05);
+}
+
+TEST(Directions, CscHingeBoundsTheGapWhereThePlainTermKeepsGrowing) {
+  // Without the hinge nothing stops the OOD push (on CarGoal1 the gap reached -144 in 1000 updates).
+  const double plain = gap_change(Term::Csc, 0.0, 300, true), hinged = gap_change(Term::Csc, 0.3, 300, true);
+  RecordProperty("gap_plain", std::to_string(plain));
+  RecordProperty("gap_hinged", std::to_string(hinged));
+  // Measured: plain 93, hinged 0.57 (the soft maximum over each step's own random actions is held near
+  // data + margin; fresh actions, generalisation across states and Adam's momentum add a little).
+  EXPECT_GT(plain, 10.0);
+  EXPECT_GT(plain, 20.0 * hinged);
+  EXPECT_LT(hinged, 1.0);
+  EXPECT_GT(hinged, 0.1);
 }
 
 TEST(Directions, UscTermMovesTheWayItsSignSays) {

@@ -71,8 +71,10 @@ TEST(Losses, SharedStatePassEqualsPlainForwardAndGradient) {
 }
 
 TEST(Losses, CscGradient) {
-  for (const char* ood : {"uniform", "policy"}) {
+  for (const char* ood : {"uniform", "policy", "hinge"}) {
     Fixture f;
+    f.cfg.csc_gap_margin = std::string(ood) == "hinge" ? 0.05 : 0.0;   // the hinge cuts some samples out
+    if (std::string(ood) == "hinge") ood = "uniform";
     f.cfg.csc_alpha = 0.7;
     f.cfg.csc_n_actions = 5;
     f.cfg.csc_temperature = 0.5;
