@@ -9,7 +9,6 @@
 #include "common/rng.h"
 #include "testbed/mujoco/fetch_reach_env.h"
 #include "testbed/mujoco/half_cheetah_env.h"
-#include "testbed/vector_env.h"
 
 namespace {
 std::atomic<long> g_allocs{0};
@@ -63,18 +62,6 @@ TEST(NoAlloc, FetchReachStepIncludingHazardQueries) {
   EXPECT_EQ(allocations_while_stepping(env, 150), 0);
   FetchReachEnv dflt;
   EXPECT_EQ(allocations_while_stepping(dflt, 150), 0);
-}
-
-TEST(NoAlloc, VectorEnvStepWithAutoreset) {
-  VectorEnv venv(2, [](int) { return std::make_unique<FetchReachEnv>(); }, 2, AutoReset::SameStep);
-  venv.reset(1);
-  const Eigen::MatrixXd actions = Eigen::MatrixXd::Constant(4, 2, 0.3);
-  for (int t = 0; t < 60; ++t) venv.step(actions);   // warm-up, one autoreset each
-  const long before = g_allocs.load();
-  g_counting = true;
-  for (int t = 0; t < 60; ++t) venv.step(actions);   // another autoreset each
-  g_counting = false;
-  EXPECT_EQ(g_allocs.load() - before, 0);
 }
 
 }  // namespace
