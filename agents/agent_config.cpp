@@ -124,6 +124,7 @@ std::vector<ConfigField> describe(AgentConfig& c) {
       num("usc.penalty_batch", &c.usc_penalty_batch, 0, 1 << 16, "penalty sub-batch P (0 = batch)"),
       num("usc.n_actions", &c.usc_n_actions, 1, 4096, "random actions per state"),
       flag("usc.log_mean_exp", &c.usc_log_mean_exp, "subtract log N from the logsumexp"),
+      num("usc.penalty_margin", &c.usc_penalty_margin, -kInf, kInf, "hinge s(lse - z) at -margin (<= 0: off)"),
       num("usc.kappa", &c.usc_kappa, 1e-12, kInf, "delta = kappa tr(K)/M"),
       num("usc.z_eps", &c.usc_z_eps, 0, kInf, "z-score epsilon"),
       choice("usc.reference", &c.usc_reference, {"batch", "replay"}, "influence reference set"),

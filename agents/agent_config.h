@@ -69,6 +69,8 @@ struct AgentConfig {
   int usc_penalty_batch = 64;       // P: the first min(P, batch) samples get u and the penalty; 0 = all
   int usc_n_actions = 4;            // random actions per state in the logsumexp
   bool usc_log_mean_exp = false;    // subtract log N (a constant: changes the reported value only)
+  // Optional hinge (not in the paper; off by default): a sample's term s*(lse - z) stops at -margin.
+  double usc_penalty_margin = 0.0;
   double usc_kappa = 0.1;           // delta = kappa * tr(K) / M
   double usc_z_eps = 1e-6;          // z = (Q - mu) / (sigma + eps), mu and sigma detached
   std::string usc_reference = "batch";  // batch: in-reference u on the batch; replay: query form

@@ -94,6 +94,7 @@ void UscLoss::prepare(const Mlp& q, const AgentConfig& cfg, int batch) {
   z_eps_ = static_cast<float>(cfg.usc_z_eps);
   kappa_ = static_cast<float>(cfg.usc_kappa);
   log_n_ = cfg.usc_log_mean_exp ? std::log(static_cast<float>(cfg.usc_n_actions)) : 0.0f;
+  margin_ = static_cast<float>(cfg.usc_penalty_margin);
   AgentConfig c = cfg;
   c.batch = batch;
   pool_ = usc_pool_size(c);
@@ -105,6 +106,7 @@ void UscLoss::prepare(const Mlp& q, const AgentConfig& cfg, int batch) {
   lse_.setZero(pool_);
   weight_.setZero(pool_);
   tmp_.setZero(pool_);
+  active_.setOnes(pool_);
   c_.setZero(batch);
 }
 
@@ -159,7 +161,13 @@ double UscLoss::evaluate(Mlp& q, MlpWork& data, const Eigen::MatrixXf& S, const 
   lse_ = tmp_ + lse_.array().log().matrix();
   // Per-sample penalty: lse_i - log N - z_i.
   tmp_ = (lse_.array() - log_n_ - (Qp.transpose().array() - det_.mu) * inv_s).matrix();
-  const double penalty = 0.5 * static_cast<double>(weight_.dot(tmp_)) / P;
+  double penalty = 0.5 * static_cast<double>(weight_.dot(tmp_)) / P;
+  if (margin_ > 0.0f) {   // optional hinge: s * term stops at -margin (penalty keeps its sign convention)
+    active_ = (sign_ * tmp_.array() > -margin_).cast<float>().matrix();
+    tmp_ = (sign_ * (sign_ * tmp_.array()).max(-margin_)).matrix();
+    penalty = 0.5 * static_cast<double>(weight_.dot(tmp_)) / P;
+    weight_.array() *= active_.array();   // inactive samples carry no gradient
+  }
   const auto err = Q - y;
   const double td = 0.5 * static_cast<double>(err.squaredNorm()) / B;
   if (grad) {

@@ -62,14 +62,14 @@ class UscLoss {
 
  private:
   void compute_u(const Mlp& q, MlpWork& data, const Eigen::MatrixXf* reference);
-  float sign_ = 1.0f, z_eps_ = 1e-6f, kappa_ = 0.1f, log_n_ = 0.0f;
+  float sign_ = 1.0f, z_eps_ = 1e-6f, kappa_ = 0.1f, log_n_ = 0.0f, margin_ = 0.0f;
   int pool_ = 0;
   SharedStatePass pass_;
   GramInfluence inf_;
   MlpWork ref_;
   UscDetached det_;
   Eigen::MatrixXf z_, soft_;   // B x N
-  Eigen::VectorXf lse_, weight_, tmp_;
+  Eigen::VectorXf lse_, weight_, tmp_, active_;
   Eigen::RowVectorXf c_;
 };
 

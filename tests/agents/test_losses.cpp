@@ -128,6 +128,28 @@ TEST(Losses, UscGradientWithDetachedTermsFixed) {
   }
 }
 
+TEST(Losses, UscHingedGradient) {
+  for (double sign : {1.0, -1.0}) {
+    Fixture f;
+    f.cfg.usc_penalty_sign = sign;
+    f.cfg.usc_penalty_margin = 0.3;
+    f.cfg.usc_kappa = 0.05;
+    UscLoss loss;
+    loss.prepare(f.q, f.cfg, B);
+    loss.draw_actions(f.rng);
+    UpdateStats st;
+    f.set_input();
+    f.q.zero_grads();
+    loss.evaluate(f.q, f.w, f.S, f.y, true, st);
+    const UscDetached fixed = loss.detached();
+    const Eigen::VectorXf g = f.q.grads();
+    test::expect_gradient_matches(f.q.params(), g, [&] {
+      f.set_input();
+      return loss.evaluate(f.q, f.w, f.S, f.y, false, st, nullptr, &fixed);
+    }, 60, 1e-3, 2e-2, 2e-4, 7, 2);
+  }
+}
+
 TEST(Losses, UscReplayReferenceGradient) {
   Fixture f;
   f.cfg.usc_reference = "replay";
