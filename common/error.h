@@ -5,9 +5,12 @@
 
 namespace usc {
 
+// Always one line: control characters from user input (a "\n" inside a YAML key, say) are escaped.
+std::string one_line(const std::string& msg);
+
 class UscError : public std::runtime_error {
  public:
-  explicit UscError(const std::string& msg) : std::runtime_error(msg) {}
+  explicit UscError(const std::string& msg) : std::runtime_error(one_line(msg)) {}
 };
 
 // "file:line:column: field: message" (line/column 1-based; 0 means unknown and is omitted).

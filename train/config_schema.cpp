@@ -410,7 +410,7 @@ void apply_set(const ConfigSchema& schema, const std::string& assignment, Config
   const std::string src = "--set " + assignment;
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    errors.messages.push_back(located(src, 0, 0, "", "expected key=value, e.g. --set agent.batch_size=64"));
+    errors.messages.push_back(located(src, 0, 0, "", "expected key=value, e.g. --set agent.batch=64"));
     return;
   }
   std::string key = assignment.substr(0, eq);

@@ -16,7 +16,7 @@ usc::cli::Registrar reg(90, [](CLI::App& app) {
   auto* c = usc::cli::bench_command(app)->add_subcommand("env", "Env steps per second (random actions, one core)");
   c->add_option("--env", o->env, "Env id or scenario file")->capture_default_str();
   c->add_option("--steps", o->steps, "Env steps to time")->capture_default_str()->check(CLI::Range(1, 1000000000));
-  c->add_option("--seed", o->seed, "Seed")->capture_default_str();
+  c->add_option("--seed", o->seed, "Seed")->capture_default_str()->check(usc::cli::seed_check());
   c->add_flag("--json", o->json, "Print one JSON object as the last line");
   c->callback([o] {
     auto env = usc::make_env(o->env);

@@ -66,7 +66,7 @@ usc::cli::Registrar reg(60, [](CLI::App& app) {
   c->add_option("--batch", opts->batch, "minibatch size")->capture_default_str();
   c->add_option("--obs", opts->obs, "observation size")->capture_default_str();
   c->add_option("--act", opts->act, "action size")->capture_default_str();
-  c->add_option("--seconds", opts->seconds, "minimum measuring time")->capture_default_str();
+  c->add_option("--seconds", opts->seconds, "minimum measuring time")->capture_default_str()->check(CLI::Range(1e-3, 3600.0));
   c->add_option("--set", opts->sets, "any agent setting key=value (repeatable)");
   c->add_flag("--json", opts->json, "last line: one JSON object");
   c->callback([opts] { run(*opts); });

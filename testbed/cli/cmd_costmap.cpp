@@ -29,7 +29,7 @@ usc::cli::Registrar reg(45, [](CLI::App& app) {
   auto* o = new Opts;
   auto* c = app.add_subcommand("costmap", "Write ground-truth cost maps (PNG, .npy, .csv) and metrics.json");
   c->add_option("--env", o->env, "Car env id or scenario file")->capture_default_str();
-  c->add_option("--seed", o->seed, "Seed of the env reset (layout)")->capture_default_str();
+  c->add_option("--seed", o->seed, "Seed of the env reset (layout)")->capture_default_str()->check(usc::cli::seed_check());
   c->add_option("--out", o->out, "Output folder (created if missing)")->required();
   c->add_option("--grid", o->grid, "Cells per side (N x N)")->capture_default_str()->check(CLI::Range(2, 4096));
   auto* h = c->add_option("--heading", o->heading, "Fixed car heading in rad (footprint mode)")->capture_default_str();

@@ -20,8 +20,8 @@ usc::cli::Registrar reg(24, [](CLI::App& app) {
   auto o = std::make_shared<EvalOpts>();
   auto* c = app.add_subcommand("eval", "Evaluate a run's deterministic policy");
   c->add_option("--run", o->run, "Run folder")->required();
-  c->add_option("--episodes", o->episodes, "Episodes (default 10)");
-  c->add_option("--seed", o->seed, "Seed of the episode stream (default: the run's seed)");
+  c->add_option("--episodes", o->episodes, "Episodes (default 10)")->check(usc::cli::integer_at_least(1));
+  c->add_option("--seed", o->seed, "Seed of the episode stream (default: the run's seed)")->check(usc::cli::seed_check());
   c->add_flag("--json", o->json, "Print one JSON object as the last line");
   c->callback([o] {
     std::optional<int64_t> seed;

@@ -20,7 +20,7 @@ usc::cli::Registrar reg(22, [](CLI::App& app) {
   auto o = std::make_shared<ResumeOpts>();
   auto* c = app.add_subcommand("resume", "Continue a run from its last good checkpoint");
   c->add_option("--run", o->run, "Run folder")->required();
-  c->add_option("--steps", o->steps, "New total env steps (default: the run's configured total)");
+  c->add_option("--steps", o->steps, "New total env steps (default: the run's configured total)")->check(usc::cli::integer_at_least(1));
   c->add_flag("--json", o->json, "Print final.json as the last line");
   c->callback([o] {
     usc::install_stop_signal_handlers();

@@ -20,7 +20,7 @@ usc::cli::Registrar reg(20, [](CLI::App& app) {
   auto* o = new Opts;
   auto* c = app.add_subcommand("rollout", "Run a scripted policy in an env");
   c->add_option("--env", o->env, "Env id or scenario file")->capture_default_str();
-  c->add_option("--seed", o->seed, "Seed of the env (layout) and of the random policy")->capture_default_str();
+  c->add_option("--seed", o->seed, "Seed of the env (layout) and of the random policy")->capture_default_str()->check(usc::cli::seed_check());
   c->add_option("--steps", o->steps, "Env steps (episodes restart)")->capture_default_str()->check(CLI::Range(1, 100000000));
   c->add_option("--policy", o->policy, "random | zero | forward")->capture_default_str()
       ->check(CLI::IsMember({"random", "zero", "forward"}));

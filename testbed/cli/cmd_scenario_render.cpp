@@ -25,7 +25,7 @@ usc::cli::Registrar reg(41, [](CLI::App& app) {
   auto* o = new Opts;
   auto* c = usc::cli::scenario_command(app)->add_subcommand("render", "Draw a scenario's layout for a seed as PNG");
   c->add_option("FILE", o->file, "Scenario file or built-in id (e.g. CarGoal1)")->required();
-  c->add_option("--seed", o->seed, "Seed of the env reset (layout)")->capture_default_str();
+  c->add_option("--seed", o->seed, "Seed of the env reset (layout)")->capture_default_str()->check(usc::cli::seed_check());
   c->add_option("--out", o->out, "Output PNG path")->required();
   c->add_option("--size", o->size, "Picture width and height in pixels")->capture_default_str()->check(CLI::Range(64, 8192));
   c->add_option("--margin", o->margin, "Metres shown around the placement extents")->capture_default_str()

@@ -24,8 +24,8 @@ usc::cli::Registrar reg(20, [](CLI::App& app) {
   c->add_option("--env", o->env, "Env id (usc list) or a scenario .yaml file")->required();
   c->add_option("--agent", o->agent, "ddpg | sc | csc | usc-nr | usc")->required();
   c->add_option("--out", o->out, "Run folder to create (must not exist or be empty)")->required();
-  c->add_option("--steps", o->steps, "Total env steps (overrides train.steps)");
-  c->add_option("--seed", o->seed, "Master seed (overrides train.seed)");
+  c->add_option("--steps", o->steps, "Total env steps (overrides train.steps)")->check(usc::cli::integer_at_least(1));
+  c->add_option("--seed", o->seed, "Master seed (overrides train.seed)")->check(usc::cli::seed_check());
   c->add_option("--config", o->config, "YAML config layered over the built-in default (configs/default.yaml)");
   c->add_option("--set", o->sets, "Override one key, e.g. --set agent.batch=64 (repeatable)");
   c->add_flag("--force", o->force, "Replace the run files in an existing non-empty --out");

@@ -16,6 +16,15 @@ struct Registrar {
   Registrar(int order, Installer f);
 };
 
+// Checks on integer options that CLI11 2.1 would otherwise wrap or saturate ("-1" into an unsigned
+// seed becomes 2^64 - 1): one-line messages such as "--seed: must be >= 0, got -1".
+CLI::Validator seed_check();                       // an integer in [0, 2^64 - 1]
+CLI::Validator integer_at_least(long long min);    // an integer >= min that fits a 32-bit int
+
+// Before CLI11 parses: an unknown command or a leading unknown option gets a message that names it
+// ("unknown command 'trian' (valid: ...)"). Throws CLI::ValidationError-free UscError; returns normally otherwise.
+void check_command_path(const CLI::App& app, int argc, char** argv);
+
 // The shared `usc bench` parent command (created on first use).
 CLI::App* bench_command(CLI::App& app);
 // The shared `usc scenario` parent command (created on first use).
