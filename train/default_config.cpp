@@ -29,6 +29,14 @@ defaults:
     warmup_steps: 2000
     update_after: 1000
     updates_per_step: 1
+    # Tuned for the main job's short budget (docs/results.md). The car levels pay about 0.03 reward per
+    # step against indicator costs of 1, so a multiplier above ~0.05 makes the actor stand still before the
+    # cost critic knows where the hazards are; raise lambda.max for long runs that must meet chi.
+    gamma_cost: 0.9           # a local cost critic (SQRL-style short safety horizon)
+    lambda:
+      lr: 0.0002              # per episode end, on (mean cost of the last 10 episodes - chi)
+      max: 0.05
+    usc.penalty_margin: 1.0   # bounded USC term: the formula as written drifts Q_C below 0 (docs/agents.md)
 HalfCheetahVelocity:
   agent:
     actor_hidden: [256, 256]
