@@ -69,8 +69,9 @@ TEST(FuzzRegressions, HarnessRejectsForeignExceptions) {
   EXPECT_NO_THROW(usc::fuzz::expect_clean("f.yaml", [] { throw usc::UscError("f.yaml:1:1: x: bad"); }));
   EXPECT_THROW(usc::fuzz::expect_clean("f.yaml", [] { throw std::out_of_range("vector"); }), usc::fuzz::FuzzFailure);
   EXPECT_THROW(usc::fuzz::expect_clean("f.yaml", [] { throw usc::UscError(""); }), usc::fuzz::FuzzFailure);
-  EXPECT_THROW(usc::fuzz::expect_clean("f.yaml", [] { throw usc::UscError("f.yaml: two\nlines"); }),
-               usc::fuzz::FuzzFailure);
+  // UscError itself keeps messages on one line (control characters escaped), so user text with a newline
+  // can no longer split an error message.
+  EXPECT_EQ(std::string(usc::UscError("f.yaml: two\nlines").what()), "f.yaml: two\\nlines");
   EXPECT_THROW(usc::fuzz::expect_clean("f.yaml", [] { throw usc::UscError("other.yaml: x"); }), usc::fuzz::FuzzFailure);
 }
 
