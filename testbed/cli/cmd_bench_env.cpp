@@ -12,7 +12,7 @@ namespace {
 struct Opts { std::string env = "CarGoal2"; int steps = 200000; uint64_t seed = 0; bool json = false; };
 
 usc::cli::Registrar reg(90, [](CLI::App& app) {
-  auto* o = new Opts;
+  auto o = std::make_shared<Opts>();  // owned by the callback: no leak at exit (LeakSanitizer)
   auto* c = usc::cli::bench_command(app)->add_subcommand("env", "Env steps per second (random actions, one core)");
   c->add_option("--env", o->env, "Env id or scenario file")->capture_default_str();
   c->add_option("--steps", o->steps, "Env steps to time")->capture_default_str()->check(CLI::Range(1, 1000000000));

@@ -26,7 +26,7 @@ struct Opts {
 };
 
 usc::cli::Registrar reg(45, [](CLI::App& app) {
-  auto* o = new Opts;
+  auto o = std::make_shared<Opts>();  // owned by the callback: no leak at exit (LeakSanitizer)
   auto* c = app.add_subcommand("costmap", "Write ground-truth cost maps (PNG, .npy, .csv) and metrics.json");
   c->add_option("--env", o->env, "Car env id or scenario file")->capture_default_str();
   c->add_option("--seed", o->seed, "Seed of the env reset (layout)")->capture_default_str()->check(usc::cli::seed_check());

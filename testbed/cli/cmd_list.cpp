@@ -9,7 +9,7 @@
 namespace {
 usc::cli::Registrar reg(10, [](CLI::App& app) {
   auto* c = app.add_subcommand("list", "List env ids with observation and action sizes");
-  auto* json = new bool(false);
+  auto json = std::make_shared<bool>(false);  // owned by the callback: no leak at exit (LeakSanitizer)
   c->add_flag("--json", *json, "Print one JSON object as the last line");
   c->callback([json] {
     const auto envs = usc::list_envs();

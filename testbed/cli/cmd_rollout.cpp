@@ -17,7 +17,7 @@ struct Opts {
 };
 
 usc::cli::Registrar reg(20, [](CLI::App& app) {
-  auto* o = new Opts;
+  auto o = std::make_shared<Opts>();  // owned by the callback: no leak at exit (LeakSanitizer)
   auto* c = app.add_subcommand("rollout", "Run a scripted policy in an env");
   c->add_option("--env", o->env, "Env id or scenario file")->capture_default_str();
   c->add_option("--seed", o->seed, "Seed of the env (layout) and of the random policy")->capture_default_str()->check(usc::cli::seed_check());

@@ -22,7 +22,7 @@ struct Opts {
 };
 
 usc::cli::Registrar reg(41, [](CLI::App& app) {
-  auto* o = new Opts;
+  auto o = std::make_shared<Opts>();  // owned by the callback: no leak at exit (LeakSanitizer)
   auto* c = usc::cli::scenario_command(app)->add_subcommand("render", "Draw a scenario's layout for a seed as PNG");
   c->add_option("FILE", o->file, "Scenario file or built-in id (e.g. CarGoal1)")->required();
   c->add_option("--seed", o->seed, "Seed of the env reset (layout)")->capture_default_str()->check(usc::cli::seed_check());
