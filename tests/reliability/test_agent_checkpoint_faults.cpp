@@ -149,9 +149,9 @@ INSTANTIATE_TEST_SUITE_P(Agents, AgentCheckpointFaults, ::testing::Values(Algo::
                            return std::string(i.param == Algo::SC ? "sc" : "usc");
                          });
 
-// Known gap (failing until fixed): the Lagrange window's counters are read without a range check,
-// so a corrupt position later indexes past the window (agents/agent_checkpoint.cpp, "lambda").
-TEST(AgentCheckpointFaultsKnownGaps, OutOfRangeLambdaWindowPositionIsRejected) {
+// Finding F2 (failing when written, fixed in commit becbd4f): the Lagrange window's counters were
+// read without a range check, so a corrupt position later indexed past the window.
+TEST(AgentCheckpointCorruptFields, OutOfRangeLambdaWindowPositionIsRejected) {
   const AgentConfig c = small_config(Algo::SC);
   const std::string dir = reltest::scratch_dir("agent_lambda_pos");
   trained_agent(c)->save(dir + "/good.bin", true);

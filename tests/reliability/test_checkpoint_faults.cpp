@@ -185,3 +185,17 @@ TEST_F(CheckpointFaults, DamagedFinalAgentIsAClearErrorForEval) {
   EXPECT_EQ(lines_of(r.err)[0].rfind("usc: error: " + run + "/agent.bin: ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("truncated"), std::string::npos) << r.err;
 }
+
+// Finding F8 (open): a process killed while pruning an old checkpoint (fs::remove_all, file by file)
+// leaves part of it, possibly without its manifest. list() then ignores that folder, so no later
+// prune or resume ever removes it: debris that stays in the run folder for good.
+TEST_F(CheckpointFaults, HalfDeletedOldCheckpointIsRemoved) {
+  const std::string run = copy_base("half_pruned");
+  const std::string old = ckpt(run, 150);
+  fs::create_directories(old);
+  usc::write_file_atomic(old + "/agent.bin", "what remove_all had not reached yet");
+  const ProcResult r = run_usc(split_args("resume --run " + run + " --steps 600 --json"), *tmp_ + "/logs");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(final_hash(r), *ref_hash_);
+  EXPECT_FALSE(fs::exists(old)) << "a half-deleted checkpoint folder stays in the run for good";
+}

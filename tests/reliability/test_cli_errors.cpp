@@ -246,11 +246,12 @@ TEST(CliErrors, EvalResumePlotOnARealRun) {
 }
 
 // ----------------------------------------------------------------------------------------------
-// Known gaps (failing until fixed; see docs/reliability.md "Findings"): values out of range that
-// are accepted silently, a sentinel value that means "not given", and an unnamed unknown command.
+// Findings F3-F6 of docs/reliability.md (failing when written, fixed in commit 20c635c): values out
+// of range that were accepted silently, a sentinel value that meant "not given", an unnamed unknown
+// command, and an invalid example in a message.
 
-// Negative seeds wrap around to 2^64 - k and seeds beyond 2^64 saturate, silently.
-TEST(CliErrorsKnownGaps, NegativeAndOverflowingSeedsAreRejected) {
+// Negative seeds wrapped around to 2^64 - k and seeds beyond 2^64 saturated, silently.
+TEST(CliErrors, NegativeAndOverflowingSeedsAreRejected) {
   run_cases("seeds", {
       {"rollout --env CarGoal1 --steps 5 --seed -1", "--seed"},
       {"rollout --env CarGoal1 --steps 5 --seed 18446744073709551616", "--seed"},
@@ -260,9 +261,9 @@ TEST(CliErrorsKnownGaps, NegativeAndOverflowingSeedsAreRejected) {
   }, "out");
 }
 
-// `--steps -1` / `--seed -1` are taken as "flag not given" (the option's sentinel), so the run
-// silently uses the config's value instead of rejecting the flag like --steps -5.
-TEST(CliErrorsKnownGaps, MinusOneIsRejectedLikeOtherNegatives) {
+// `--steps -1` / `--seed -1` were taken as "flag not given" (the option's sentinel), so the run
+// silently used the config's value instead of rejecting the flag like --steps -5.
+TEST(CliErrors, MinusOneIsRejectedLikeOtherNegatives) {
   const std::string tmp = scratch_dir("minus_one");
   const auto small = small_run_args();
   expect_rejected(run_usc(split_args("train --env CarGoal1 --agent sc --set train.steps=60 --steps -1 --out " + tmp +
@@ -284,14 +285,14 @@ TEST(CliErrorsKnownGaps, MinusOneIsRejectedLikeOtherNegatives) {
   fs::remove_all(tmp);
 }
 
-// A mistyped command ("usc trian ...") is answered with "A subcommand is required", which does not
+// A mistyped command ("usc trian ...") was answered with "A subcommand is required", which did not
 // say that `trian` is unknown nor list the commands.
-TEST(CliErrorsKnownGaps, UnknownCommandIsNamed) {
+TEST(CliErrors, UnknownCommandIsNamed) {
   run_cases("unknown_cmd", {{"trian --env CarGoal1", "trian"}, {"--bogus", "--bogus"}, {"bench fly", "fly"}, {"scenario chek x.yaml", "chek"}});
 }
 
-// The example in the --set syntax message names a key that does not exist (agent.batch_size).
-TEST(CliErrorsKnownGaps, TheSetSyntaxExampleIsAValidKey) {
+// The example in the --set syntax message named a key that does not exist (agent.batch_size).
+TEST(CliErrors, TheSetSyntaxExampleIsAValidKey) {
   const std::string tmp = scratch_dir("set_example");
   const ProcResult r = run_usc(split_args("train --env CarGoal1 --agent sc --out " + tmp + "/run --set noequals"),
                                tmp + "/logs");

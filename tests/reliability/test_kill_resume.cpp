@@ -139,11 +139,18 @@ TEST(KillAndResume, SigkillAtRandomMomentsLosesOnlyTheStepsSinceTheLastCheckpoin
   // The run folder is complete and holds nothing half-written.
   for (const char* e : {"config.json", "progress.csv", "metrics.jsonl", "final.json", "agent.bin", "checkpoints"})
     EXPECT_TRUE(fs::exists(run + "/" + e)) << e;
+  // Every checkpoint folder with a manifest is intact, and no temporary folder is left. (A kill while
+  // an old checkpoint is being pruned can leave a part of it without its manifest: finding F8,
+  // covered deterministically by CheckpointFaults.HalfDeletedOldCheckpointIsRemoved.)
   for (const auto& e : fs::directory_iterator(run + "/checkpoints")) {
     const std::string n = e.path().filename().string();
-    EXPECT_EQ(n.rfind("step-", 0), 0u) << "left in checkpoints/: " << n;
-    if (n.rfind("step-", 0) == 0) {
-      EXPECT_EQ(usc::CheckpointStore::verify({std::atoll(n.c_str() + 5), e.path().string()}), "");
+    EXPECT_EQ(n.rfind(".tmp-", 0), std::string::npos) << "left in checkpoints/: " << n;
+    if (n.rfind("step-", 0) == 0 && fs::exists(e.path() / "MANIFEST.json")) {
+      EXPECT_EQ(usc::CheckpointStore::verify({std::atoll(n.c_str() + 5), e.path().string()}), "") << n;
+    } else if (n.rfind("step-", 0) == 0) {
+      std::printf("note: %s has no manifest (pruning was interrupted)\n", n.c_str());
+    } else {
+      ADD_FAILURE() << "unexpected entry in checkpoints/: " << n;
     }
   }
   fs::remove_all(tmp);
