@@ -90,6 +90,13 @@ CheckpointRef CheckpointStore::write(int64_t step, const std::function<void(cons
   // Prune only after the new one is in place: the last good checkpoint always survives.
   auto all = list();
   for (size_t i = static_cast<size_t>(std::max(keep, 1)); i < all.size(); ++i) fs::remove_all(all[i].dir, ec);
+  // A step folder without a manifest is what a prune killed half-way leaves (checkpoints only appear by
+  // rename, complete): list() never sees it, so remove it here or it stays for good (finding F8).
+  std::vector<fs::path> debris;
+  for (const auto& e : fs::directory_iterator(dir_, ec))
+    if (e.is_directory() && e.path().filename().string().rfind("step-", 0) == 0 && !fs::exists(e.path() / kManifest))
+      debris.push_back(e.path());
+  for (const auto& d : debris) fs::remove_all(d, ec);
   return {step, final_dir};
 }
 
