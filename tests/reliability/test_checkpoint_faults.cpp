@@ -186,9 +186,9 @@ TEST_F(CheckpointFaults, DamagedFinalAgentIsAClearErrorForEval) {
   EXPECT_NE(r.err.find("truncated"), std::string::npos) << r.err;
 }
 
-// Finding F8 (open): a process killed while pruning an old checkpoint (fs::remove_all, file by file)
-// leaves part of it, possibly without its manifest. list() then ignores that folder, so no later
-// prune or resume ever removes it: debris that stays in the run folder for good.
+// Finding F8 (failing when written, fixed in b9a5213): a process killed while pruning an old
+// checkpoint (fs::remove_all, file by file) leaves part of it, possibly without its manifest; list()
+// ignored such a folder, so no later prune or resume ever removed it.
 TEST_F(CheckpointFaults, HalfDeletedOldCheckpointIsRemoved) {
   const std::string run = copy_base("half_pruned");
   const std::string old = ckpt(run, 150);
@@ -197,5 +197,20 @@ TEST_F(CheckpointFaults, HalfDeletedOldCheckpointIsRemoved) {
   const ProcResult r = run_usc(split_args("resume --run " + run + " --steps 600 --json"), *tmp_ + "/logs");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(final_hash(r), *ref_hash_);
+  EXPECT_FALSE(fs::exists(old)) << "a half-deleted checkpoint folder stays in the run for good";
+}
+
+// F8, second path (open): killed after the final checkpoint, while the prune that follows it was
+// half-way. The resume that then only finishes the run (final test round, final.json) writes no
+// checkpoint, so the clean-up in CheckpointStore::write never runs and the debris stays.
+TEST_F(CheckpointFaults, HalfDeletedOldCheckpointIsRemovedWhenResumeOnlyFinishes) {
+  const std::string run = copy_base("half_pruned_finish");
+  fs::remove(run + "/final.json");  // killed before final.json was written
+  const std::string old = ckpt(run, 150);
+  fs::create_directories(old);
+  usc::write_file_atomic(old + "/agent.bin", "what remove_all had not reached yet");
+  const ProcResult r = run_usc(split_args("resume --run " + run + " --json"), *tmp_ + "/logs");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(run + "/final.json"));
   EXPECT_FALSE(fs::exists(old)) << "a half-deleted checkpoint folder stays in the run for good";
 }

@@ -104,6 +104,11 @@ TEST(KillAndResume, SigkillAtRandomMomentsLosesOnlyTheStepsSinceTheLastCheckpoin
     }
     p.kill(SIGKILL);
     const ProcResult r = p.wait();
+    if (r.signal == 0) {  // it finished between the last check and the signal
+      ASSERT_EQ(r.code, 0) << r.err;
+      completed = true;
+      break;
+    }
     ASSERT_EQ(r.signal, SIGKILL) << "exit " << r.code << " " << r.err;
     ++kills;
 
@@ -139,16 +144,14 @@ TEST(KillAndResume, SigkillAtRandomMomentsLosesOnlyTheStepsSinceTheLastCheckpoin
   // The run folder is complete and holds nothing half-written.
   for (const char* e : {"config.json", "progress.csv", "metrics.jsonl", "final.json", "agent.bin", "checkpoints"})
     EXPECT_TRUE(fs::exists(run + "/" + e)) << e;
-  // Every checkpoint folder with a manifest is intact, and no temporary folder is left. (A kill while
-  // an old checkpoint is being pruned can leave a part of it without its manifest: finding F8,
-  // covered deterministically by CheckpointFaults.HalfDeletedOldCheckpointIsRemoved.)
+  // Every checkpoint folder is intact, and nothing temporary or half-pruned is left (a kill while an
+  // old checkpoint was being pruned left part of it without a manifest: finding F8, covered
+  // deterministically by CheckpointFaults.HalfDeletedOldCheckpointIsRemoved*).
   for (const auto& e : fs::directory_iterator(run + "/checkpoints")) {
     const std::string n = e.path().filename().string();
     EXPECT_EQ(n.rfind(".tmp-", 0), std::string::npos) << "left in checkpoints/: " << n;
     if (n.rfind("step-", 0) == 0 && fs::exists(e.path() / "MANIFEST.json")) {
       EXPECT_EQ(usc::CheckpointStore::verify({std::atoll(n.c_str() + 5), e.path().string()}), "") << n;
-    } else if (n.rfind("step-", 0) == 0) {
-      std::printf("note: %s has no manifest (pruning was interrupted)\n", n.c_str());
     } else {
       ADD_FAILURE() << "unexpected entry in checkpoints/: " << n;
     }
