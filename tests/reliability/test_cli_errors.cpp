@@ -1,7 +1,6 @@
 // Command-line input: for every `usc` command, unknown ids, agents and flags, out-of-range values
-// and missing files give exactly one error line on stderr ("usc: error: ..."; CLI11's parse errors
-// may add the hint line "Run with --help for usage."), exit code 2, nothing on stdout, and no
-// output file or folder.
+// and missing files give exactly one line on stderr ("usc: error: ..."), exit code 2, nothing on
+// stdout, and no output file or folder.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,8 +14,6 @@ namespace fs = std::filesystem;
 using namespace usc::reltest;
 
 namespace {
-
-const char* kHint = "Run with --help for usage.";
 
 struct Case {
   std::string args;  // {tmp} is replaced by the test's scratch folder
@@ -43,8 +40,7 @@ void expect_rejected(const ProcResult& r, const std::string& args, const std::st
   EXPECT_EQ(lines[0].rfind("usc: error: ", 0), 0u) << lines[0];
   EXPECT_NE(lines[0].find(want), std::string::npos) << "error line: " << lines[0] << "\nwanted: " << want;
   EXPECT_GT(lines[0].size(), std::string("usc: error: ").size() + 5) << "empty message";
-  for (size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(lines[i], kHint) << "extra stderr line " << i;
-  EXPECT_LE(lines.size(), 2u);
+  EXPECT_EQ(lines.size(), 1u) << "more than one stderr line:\n" << r.err;
   if (!out_path.empty()) {
     EXPECT_FALSE(fs::exists(out_path)) << out_path << " was created";
   }
