@@ -1,6 +1,6 @@
 # libFuzzer targets (opt-in: -DUSC_FUZZ=ON with clang; scripts/fuzz.sh does everything).
 # The whole tree is compiled with -fsanitize=fuzzer-no-link,address,undefined by the top-level
-# CMakeLists.txt; only these programs link libFuzzer's main. `ctest -L fuzz` in the fuzz build runs
+# CMakeLists.txt; only these programs link libFuzzer's main. `ctest --test-dir <build>/fuzz -L fuzz` runs
 # each for USC_FUZZ_SECONDS.
 set(USC_FUZZ_SECONDS 60 CACHE STRING "Seconds per fuzz target for ctest -L fuzz")
 
