@@ -202,15 +202,27 @@ TEST_F(CheckpointFaults, HalfDeletedOldCheckpointIsRemoved) {
 
 // F8, second path (open): killed after the final checkpoint, while the prune that follows it was
 // half-way. The resume that then only finishes the run (final test round, final.json) writes no
-// checkpoint, so the clean-up in CheckpointStore::write never runs and the debris stays.
+// checkpoint, so the clean-up in CheckpointStore::write never runs and the debris stays. Depending on
+// where remove_all was, the debris has no manifest, or a manifest whose files are partly gone.
 TEST_F(CheckpointFaults, HalfDeletedOldCheckpointIsRemovedWhenResumeOnlyFinishes) {
-  const std::string run = copy_base("half_pruned_finish");
-  fs::remove(run + "/final.json");  // killed before final.json was written
-  const std::string old = ckpt(run, 150);
-  fs::create_directories(old);
-  usc::write_file_atomic(old + "/agent.bin", "what remove_all had not reached yet");
-  const ProcResult r = run_usc(split_args("resume --run " + run + " --json"), *tmp_ + "/logs");
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(run + "/final.json"));
-  EXPECT_FALSE(fs::exists(old)) << "a half-deleted checkpoint folder stays in the run for good";
+  for (const bool with_manifest : {false, true}) {
+    SCOPED_TRACE(with_manifest ? "manifest kept, agent.bin gone" : "manifest gone");
+    const std::string run = copy_base(with_manifest ? "half_pruned_finish_m" : "half_pruned_finish");
+    fs::remove(run + "/final.json");  // killed before final.json was written
+    const std::string old = ckpt(run, 150);
+    if (with_manifest) {
+      fs::copy(ckpt(run, 200), old, fs::copy_options::recursive);
+      auto m = nlohmann::json::parse(usc::read_file(old + "/MANIFEST.json"));
+      m["step"] = 150;
+      usc::write_file_atomic(old + "/MANIFEST.json", m.dump(2));
+      fs::remove(old + "/agent.bin");
+    } else {
+      fs::create_directories(old);
+      usc::write_file_atomic(old + "/agent.bin", "what remove_all had not reached yet");
+    }
+    const ProcResult r = run_usc(split_args("resume --run " + run + " --json"), *tmp_ + "/logs");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(run + "/final.json"));
+    EXPECT_FALSE(fs::exists(old)) << "a half-deleted checkpoint folder stays in the run for good";
+  }
 }
