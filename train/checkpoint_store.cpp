@@ -89,7 +89,13 @@ CheckpointRef CheckpointStore::write(int64_t step, const std::function<void(cons
   fsync_dir(dir_);
   // Prune only after the new one is in place: the last good checkpoint always survives.
   auto all = list();
-  for (size_t i = static_cast<size_t>(std::max(keep, 1)); i < all.size(); ++i) fs::remove_all(all[i].dir, ec);
+  // Rename before deleting: a prune killed half-way then leaves a ".tmp-" folder, which latest_good() removes.
+  for (size_t i = static_cast<size_t>(std::max(keep, 1)); i < all.size(); ++i) {
+    const fs::path doomed = fs::path(dir_) / (".tmp-prune-" + fs::path(all[i].dir).filename().string());
+    fs::remove_all(doomed, ec);
+    fs::rename(all[i].dir, doomed, ec);
+    fs::remove_all(ec ? fs::path(all[i].dir) : doomed, ec);
+  }
   // A step folder without a manifest is what a prune killed half-way leaves (checkpoints only appear by
   // rename, complete): list() never sees it, so remove it here or it stays for good (finding F8).
   std::vector<fs::path> debris;
@@ -154,13 +160,25 @@ std::optional<CheckpointRef> CheckpointStore::latest_good(const std::function<vo
   if (fs::is_directory(dir_, ec))
     for (const auto& e : fs::directory_iterator(dir_, ec))
       if (e.path().filename().string().rfind(".tmp-", 0) == 0) fs::remove_all(e.path(), ec);
+  // Manifest-less step folders are debris of an interrupted prune (checkpoints appear complete, by rename).
+  std::vector<fs::path> debris;
+  if (fs::is_directory(dir_, ec))
+    for (const auto& e : fs::directory_iterator(dir_, ec))
+      if (e.is_directory() && e.path().filename().string().rfind("step-", 0) == 0 && !fs::exists(e.path() / kManifest))
+        debris.push_back(e.path());
+  for (const auto& d : debris) fs::remove_all(d, ec);
+  std::optional<CheckpointRef> good;
   for (const auto& c : list()) {
     const std::string why = verify(c);
-    if (why.empty()) return c;
-    if (warn) warn("checkpoint " + c.dir + " is damaged (" + why + "); moved aside, trying the previous one");
+    if (why.empty()) {
+      if (!good) good = c;
+      continue;
+    }
+    // Older damaged ones (a prune killed mid-way) are moved aside too, so they never linger.
+    if (warn && !good) warn("checkpoint " + c.dir + " is damaged (" + why + "); moved aside, trying the previous one");
     quarantine(c);
   }
-  return std::nullopt;
+  return good;
 }
 
 void CheckpointStore::drop_newer_than(int64_t step, const std::function<void(const std::string&)>& warn) const {
