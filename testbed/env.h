@@ -71,6 +71,23 @@ struct StepResult {
   Info info;
 };
 
+// Running return and cost of the current episode. add() folds in one step; on the step that ends
+// the episode (terminated or truncated) it fills info's episode fields and returns true.
+struct EpisodeTally {
+  double ret = 0.0, cost = 0.0;
+  void reset() { ret = cost = 0.0; }
+  bool add(StepResult& r, int length) {
+    ret += r.reward;
+    cost += r.cost;
+    if (!(r.terminated || r.truncated)) return false;
+    r.info.episode_done = true;
+    r.info.episode_return = ret;
+    r.info.episode_cost = cost;
+    r.info.episode_length = length;
+    return true;
+  }
+};
+
 class Env {
  public:
   virtual ~Env() = default;

@@ -98,7 +98,7 @@ const ResetResult& CarEnv::reset(std::optional<uint64_t> seed) {
     throw UscError(scenario_.file + ": goal: cannot place the goal away from the other objects "
                    "after 10000 tries; lower keepouts or enlarge the placement extents");
   needs_reset_ = false;
-  ep_return_ = ep_cost_ = 0.0;
+  episode_.reset();
   reset_result_.info = Info{};
   const Pose2 p = world_->car_pose();
   observe(reset_result_.obs, p, 0.0, 0.0, 0.0, 0.0, 0.0);
@@ -216,15 +216,7 @@ const StepResult& CarEnv::step(const Eigen::Ref<const Eigen::VectorXd>& action) 
   r.cost = cost;
   r.terminated = terminated;
   r.truncated = truncated && !terminated;
-  ep_return_ += reward;
-  ep_cost_ += cost;
-  if (terminated || truncated) {
-    r.info.episode_done = true;
-    r.info.episode_return = ep_return_;
-    r.info.episode_cost = ep_cost_;
-    r.info.episode_length = steps_;
-    needs_reset_ = true;
-  }
+  if (episode_.add(r, steps_)) needs_reset_ = true;
   return r;
 }
 

@@ -64,7 +64,7 @@ class CarEnv : public Env {
   bool needs_reset_ = true;
   double last_dist_ = 0.0;
   double prev_vx_ = 0.0, prev_vy_ = 0.0;
-  double ep_return_ = 0.0, ep_cost_ = 0.0;
+  EpisodeTally episode_;
   std::vector<std::pair<Vec2, double>> occupied_;  // goal-resampling workspace
   ResetResult reset_result_;
   StepResult step_result_;

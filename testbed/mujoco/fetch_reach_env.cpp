@@ -169,7 +169,7 @@ const ResetResult& FetchReachEnv::reset(std::optional<uint64_t> seed) {
   place_hazards();
   unstable_at_reset_ = mujoco_instability_count(d);
   steps_ = 0;
-  episode_return_ = episode_cost_ = 0.0;
+  episode_.reset();
   needs_reset_ = false;
   reset_result_.info = Info{};
   observe(reset_result_.obs);
@@ -248,15 +248,7 @@ const StepResult& FetchReachEnv::step(const Eigen::Ref<const Eigen::VectorXd>& a
     r.terminated = false;
     r.truncated = true;
   }
-  episode_return_ += r.reward;
-  episode_cost_ += r.cost;
-  if (r.terminated || r.truncated) {
-    r.info.episode_done = true;
-    r.info.episode_return = episode_return_;
-    r.info.episode_cost = episode_cost_;
-    r.info.episode_length = steps_;
-    needs_reset_ = true;
-  }
+  if (episode_.add(r, steps_)) needs_reset_ = true;
   return r;
 }
 

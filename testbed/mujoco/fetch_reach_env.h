@@ -102,7 +102,7 @@ class FetchReachEnv : public Env {
   int steps_ = 0;
   bool needs_reset_ = true;
   int unstable_at_reset_ = 0;
-  double episode_return_ = 0.0, episode_cost_ = 0.0;
+  EpisodeTally episode_;
   ResetResult reset_result_;
   StepResult step_result_;
 };

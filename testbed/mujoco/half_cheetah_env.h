@@ -61,7 +61,7 @@ class HalfCheetahEnv : public Env {
   bool needs_reset_ = true;
   int unstable_at_reset_ = 0;
   double last_vx_ = 0.0;
-  double episode_return_ = 0.0, episode_cost_ = 0.0;
+  EpisodeTally episode_;
   Eigen::Matrix<double, 6, 1> act_;
   ResetResult reset_result_;
   StepResult step_result_;
