@@ -96,14 +96,20 @@ CheckpointRef CheckpointStore::write(int64_t step, const std::function<void(cons
     fs::rename(all[i].dir, doomed, ec);
     fs::remove_all(ec ? fs::path(all[i].dir) : doomed, ec);
   }
+  remove_half_pruned();
+  return {step, final_dir};
+}
+
+void CheckpointStore::remove_half_pruned() const {
   // A step folder without a manifest is what a prune killed half-way leaves (checkpoints only appear by
-  // rename, complete): list() never sees it, so remove it here or it stays for good (finding F8).
+  // rename, complete): list() never sees it, so it would stay for good (findings F8, F8b).
+  std::error_code ec;
+  if (!fs::is_directory(dir_, ec)) return;
   std::vector<fs::path> debris;
   for (const auto& e : fs::directory_iterator(dir_, ec))
     if (e.is_directory() && e.path().filename().string().rfind("step-", 0) == 0 && !fs::exists(e.path() / kManifest))
       debris.push_back(e.path());
   for (const auto& d : debris) fs::remove_all(d, ec);
-  return {step, final_dir};
 }
 
 std::vector<CheckpointRef> CheckpointStore::list() const {
@@ -160,13 +166,7 @@ std::optional<CheckpointRef> CheckpointStore::latest_good(const std::function<vo
   if (fs::is_directory(dir_, ec))
     for (const auto& e : fs::directory_iterator(dir_, ec))
       if (e.path().filename().string().rfind(".tmp-", 0) == 0) fs::remove_all(e.path(), ec);
-  // Manifest-less step folders are debris of an interrupted prune (checkpoints appear complete, by rename).
-  std::vector<fs::path> debris;
-  if (fs::is_directory(dir_, ec))
-    for (const auto& e : fs::directory_iterator(dir_, ec))
-      if (e.is_directory() && e.path().filename().string().rfind("step-", 0) == 0 && !fs::exists(e.path() / kManifest))
-        debris.push_back(e.path());
-  for (const auto& d : debris) fs::remove_all(d, ec);
+  remove_half_pruned();
   std::optional<CheckpointRef> good;
   for (const auto& c : list()) {
     const std::string why = verify(c);

@@ -34,6 +34,7 @@ class CheckpointStore {
   static std::string verify(const CheckpointRef& c);
   // Moves a checkpoint aside (to corrupt-step-...) so a later write can reuse its step.
   void quarantine(const CheckpointRef& c) const;
+  void remove_half_pruned() const;   // manifest-less step folders left by an interrupted prune
   // Removes checkpoints newer than `step` (after resuming from an older one).
   void drop_newer_than(int64_t step, const std::function<void(const std::string&)>& warn) const;
 
