@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace usc::yaml {
 
@@ -173,17 +174,10 @@ std::string last_segment(const std::string& path) {
 
 bool quoted(const YAML::Node& n) { return n.Tag() == "!"; }
 
-size_t edit_distance(const std::string& a, const std::string& b) {
+// Long strings are never "close": skip the quadratic distance for them.
+size_t hint_distance(const std::string& a, const std::string& b) {
   if (a.size() > 40 || b.size() > 40) return 100;
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
+  return usc::edit_distance(a, b);
 }
 }  // namespace
 
@@ -310,7 +304,7 @@ Map::Map(const Value& v, const std::vector<std::string>& allowed,
       std::string hint;
       size_t best = 3;
       for (const auto& a : allowed) {
-        const size_t d = edit_distance(name, a);
+        const size_t d = hint_distance(name, a);
         if (d < best) { best = d; hint = "; did you mean '" + a + "'?"; }
       }
       Value shown(v.file(), k, prefix + printable(name), YAML::Mark::null_mark());
