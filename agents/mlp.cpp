@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "agents/gemm.h"
 #include "common/error.h"
 
 namespace usc {
@@ -36,31 +37,43 @@ void Mlp::init(Rng& rng, float head_scale) {
 
 void Mlp::prepare(MlpWork& w, int cols) const {
   const size_t n = sizes_.size();
-  if (w.a.size() != n) { w.a.assign(n, Eigen::MatrixXf()); w.delta.assign(n, Eigen::MatrixXf()); }
+  if (w.a.size() != n) {
+    w.a.assign(n, Eigen::MatrixXf());
+    w.delta.assign(n, Eigen::MatrixXf());
+    w.wt.assign(n, Eigen::MatrixXf());
+  }
   for (size_t l = 0; l < n; ++l) {
     if (w.a[l].rows() != sizes_[l] || w.a[l].cols() != cols) w.a[l].setZero(sizes_[l], cols);
     if (w.delta[l].rows() != sizes_[l] || w.delta[l].cols() != cols) w.delta[l].setZero(sizes_[l], cols);
+    if (l > 0 && (w.wt[l].rows() != sizes_[l - 1] || w.wt[l].cols() != sizes_[l]))
+      w.wt[l].setZero(sizes_[l - 1], sizes_[l]);
   }
   w.cols = cols;
 }
 
+// z_l = W_l a_{l-1} + b_l, with the ReLU of hidden layers fused into the product.
+void Mlp::layer_forward(MlpWork& w, int l) const {
+  const auto& in = w.a[l - 1];
+  auto& z = w.a[l];
+  GemmExtras x;
+  x.bias = b(l).data();
+  gemm(l < layers() ? Epilogue::BiasRelu : Epilogue::Bias, sizes_[l], w.cols, sizes_[l - 1], W(l).data(),
+       sizes_[l], in.data(), 1, in.rows(), z.data(), z.rows(), x);
+  if (l == layers() && head_ == Head::Tanh) z = z.array().tanh().matrix();
+}
+
 void Mlp::forward(MlpWork& w) const {
-  w.a[1].noalias() = W(1) * w.a[0];
-  w.a[1].colwise() += b(1);
-  forward_from_z1(w);
+  for (int l = 1; l <= layers(); ++l) layer_forward(w, l);
 }
 
 void Mlp::forward_from_z1(MlpWork& w) const {
   const int L = layers();
-  for (int l = 1; l <= L; ++l) {
-    auto& z = w.a[l];
-    if (l > 1) {
-      z.noalias() = W(l) * w.a[l - 1];
-      z.colwise() += b(l);
-    }
-    if (l < L) z = z.cwiseMax(0.0f);
-    else if (head_ == Head::Tanh) z = z.array().tanh().matrix();
+  if (L == 1) {
+    if (head_ == Head::Tanh) w.a[1] = w.a[1].array().tanh().matrix();
+    return;
   }
+  w.a[1] = w.a[1].cwiseMax(0.0f);
+  for (int l = 2; l <= L; ++l) layer_forward(w, l);
 }
 
 void Mlp::backprop(MlpWork& w, bool input_grad) const {
@@ -68,14 +81,27 @@ void Mlp::backprop(MlpWork& w, bool input_grad) const {
   if (head_ == Head::Tanh) w.delta[L].array() *= (1.0f - w.a[L].array().square());
   for (int l = L; l >= 1; --l) {
     if (l == 1 && !input_grad) break;
-    w.delta[l - 1].noalias() = W(l).transpose() * w.delta[l];
-    if (l > 1) w.delta[l - 1] = (w.a[l - 1].array() > 0.0f).select(w.delta[l - 1], 0.0f);
+    // delta_{l-1} = W_l^T delta_l, masked by the ReLU of layer l-1. W_l^T's columns are W_l's rows: a
+    // one-row W_l is already that column, wider ones are transposed into scratch first.
+    const int m = sizes_[l - 1], k = sizes_[l];
+    const float* wt = W(l).data();
+    if (k > 1) {
+      transpose_into(k, m, W(l).data(), k, w.wt[l].data(), m);
+      wt = w.wt[l].data();
+    }
+    GemmExtras x;
+    x.mask = w.a[l - 1].data();
+    x.ld_mask = m;
+    gemm(l > 1 ? Epilogue::MaskPositive : Epilogue::Store, m, w.cols, k, wt, m, w.delta[l].data(), 1, k,
+         w.delta[l - 1].data(), m, x);
   }
 }
 
 void Mlp::accumulate_grads(const MlpWork& w, int first_layer) {
   for (int l = std::max(1, first_layer); l <= layers(); ++l) {
-    gW(l).noalias() += w.delta[l] * w.a[l - 1].transpose();
+    // gW_l += delta_l a_{l-1}^T: B(sample, unit) = a_{l-1}(unit, sample).
+    gemm(Epilogue::Add, sizes_[l], sizes_[l - 1], w.cols, w.delta[l].data(), sizes_[l], w.a[l - 1].data(),
+         sizes_[l - 1], 1, gW(l).data(), sizes_[l]);
     gb(l).noalias() += w.delta[l].rowwise().sum();
   }
 }

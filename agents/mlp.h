@@ -21,6 +21,7 @@ using ConstMatRef = Eigen::Ref<const Eigen::MatrixXf>;
 struct MlpWork {
   std::vector<Eigen::MatrixXf> a;
   std::vector<Eigen::MatrixXf> delta;
+  std::vector<Eigen::MatrixXf> wt;   // scratch: W_l transposed for backprop's products (gemm.h)
   int cols = 0;
   Eigen::MatrixXf& input() { return a[0]; }
   const Eigen::MatrixXf& output() const { return a.back(); }
@@ -80,6 +81,8 @@ class Mlp {
   bool same_shape(const Mlp& o) const { return sizes_ == o.sizes_ && head_ == o.head_; }
 
  private:
+  void layer_forward(MlpWork& w, int l) const;
+
   std::vector<int> sizes_;
   Head head_ = Head::Linear;
   std::vector<int> w_off_, b_off_;   // index 0 unused

@@ -1,5 +1,6 @@
 #include "agents/shared_state_pass.h"
 
+#include "agents/gemm.h"
 #include "common/error.h"
 
 namespace usc {
@@ -18,10 +19,14 @@ void SharedStatePass::prepare(const Mlp& q, int obs_dim, int batch, int n_action
 }
 
 void SharedStatePass::forward(const Mlp& q, const ConstMatRef& S) {
-  const auto W1 = q.W(1);
-  ps_.noalias() = W1.leftCols(obs_dim_) * S;
-  ps_.colwise() += q.b(1);
-  work_.a[1].noalias() = W1.rightCols(act_dim_) * work_.a[0].bottomRows(act_dim_);
+  const int h = q.sizes()[1], in = q.in_dim(), cols = batch_ * n_;
+  const float* W1 = q.W(1).data();
+  GemmExtras x;
+  x.bias = q.b(1).data();
+  // ps = W_s S + b_1 once per state; z_1 = W_a a for every column, then each block of B adds ps.
+  gemm(Epilogue::Bias, h, batch_, obs_dim_, W1, h, S.data(), 1, S.outerStride(), ps_.data(), h, x);
+  gemm(Epilogue::Store, h, cols, act_dim_, W1 + static_cast<long>(obs_dim_) * h, h, work_.a[0].data() + obs_dim_, 1,
+       in, work_.a[1].data(), h);
   for (int j = 0; j < n_; ++j) work_.a[1].middleCols(j * batch_, batch_) += ps_;
   q.forward_from_z1(work_);
 }
@@ -32,9 +37,12 @@ void SharedStatePass::backward(Mlp& q, const ConstMatRef& S) {
   const auto& d1 = work_.delta[1];
   dsum_ = d1.leftCols(batch_);
   for (int j = 1; j < n_; ++j) dsum_ += d1.middleCols(j * batch_, batch_);
-  auto gW1 = q.gW(1);
-  gW1.leftCols(obs_dim_).noalias() += dsum_ * S.transpose();
-  gW1.rightCols(act_dim_).noalias() += d1 * work_.a[0].bottomRows(act_dim_).transpose();
+  const int h = q.sizes()[1], in = q.in_dim(), cols = batch_ * n_;
+  float* gW1 = q.gW(1).data();
+  // gW_s += dsum S^T and gW_a += d_1 A^T (B(sample, unit) read from the transposed side).
+  gemm(Epilogue::Add, h, obs_dim_, batch_, dsum_.data(), h, S.data(), S.outerStride(), 1, gW1, h);
+  gemm(Epilogue::Add, h, act_dim_, cols, d1.data(), h, work_.a[0].data() + obs_dim_, in, 1,
+       gW1 + static_cast<long>(obs_dim_) * h, h);
   q.gb(1).noalias() += dsum_.rowwise().sum();
 }
 

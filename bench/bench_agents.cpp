@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "agents/actor_critic_agent.h"
+#include "agents/gemm.h"
 #include "agents/influence.h"
 #include "common/rng.h"
 
@@ -76,6 +77,47 @@ void BM_Gemm(benchmark::State& state) {
   state.counters["GFLOP/s"] = benchmark::Counter(2.0 * h * h * 256, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Gemm)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+// The same product through agents/gemm.h (what the MLP runs): a side-by-side ratio with BM_Gemm.
+void BM_GemmFused(benchmark::State& state) {
+  const int h = static_cast<int>(state.range(0));
+  Eigen::MatrixXf W = Eigen::MatrixXf::Random(h, h), A = Eigen::MatrixXf::Random(h, 256), Z(h, 256);
+  for (auto _ : state) {
+    usc::gemm(usc::Epilogue::Store, h, 256, h, W.data(), h, A.data(), 1, h, Z.data(), h);
+    benchmark::DoNotOptimize(Z.data());
+  }
+  state.counters["GFLOP/s"] = benchmark::Counter(2.0 * h * h * 256, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(usc::gemm_uses_avx512() ? "avx512 kernel" : "eigen");
+}
+BENCHMARK(BM_GemmFused)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+// One hidden layer's forward as the MLP did it before gemm.h (GEMM, bias pass, ReLU pass) and as it
+// does now (one fused call).
+void BM_LayerForwardEigen(benchmark::State& state) {
+  const int h = static_cast<int>(state.range(0));
+  Eigen::MatrixXf W = Eigen::MatrixXf::Random(h, h), A = Eigen::MatrixXf::Random(h, 256), Z(h, 256);
+  Eigen::VectorXf b = Eigen::VectorXf::Random(h);
+  for (auto _ : state) {
+    Z.noalias() = W * A;
+    Z.colwise() += b;
+    Z = Z.cwiseMax(0.0f);
+    benchmark::DoNotOptimize(Z.data());
+  }
+}
+BENCHMARK(BM_LayerForwardEigen)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+void BM_LayerForwardFused(benchmark::State& state) {
+  const int h = static_cast<int>(state.range(0));
+  Eigen::MatrixXf W = Eigen::MatrixXf::Random(h, h), A = Eigen::MatrixXf::Random(h, 256), Z(h, 256);
+  Eigen::VectorXf b = Eigen::VectorXf::Random(h);
+  usc::GemmExtras x;
+  x.bias = b.data();
+  for (auto _ : state) {
+    usc::gemm(usc::Epilogue::BiasRelu, h, 256, h, W.data(), h, A.data(), 1, h, Z.data(), h, x);
+    benchmark::DoNotOptimize(Z.data());
+  }
+}
+BENCHMARK(BM_LayerForwardFused)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
