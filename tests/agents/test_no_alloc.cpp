@@ -1,5 +1,6 @@
 // Hot paths allocate nothing after warm-up. Global operator new is replaced here (for the whole test
 // program) and malloc is wrapped too, so Eigen's internal GEMM blocking buffers would be caught as well.
+// Under AddressSanitizer the count comes from the sanitizer's allocation hook instead.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -13,10 +14,13 @@
 #include "tests/agents/alloc_counter.h"
 #include "tests/agents/fd_check.h"
 
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void* __libc_memalign(size_t, size_t);
+#if defined(__SANITIZE_ADDRESS__)
+#define USC_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define USC_TEST_UNDER_ASAN 1
+#endif
+#endif
 
 namespace usc::test {
 std::atomic<long> g_allocs{0};
@@ -26,6 +30,19 @@ std::atomic<bool> g_counting{false};
 static inline void note_alloc() {
   if (usc::test::g_counting.load(std::memory_order_relaxed)) usc::test::g_allocs.fetch_add(1);
 }
+
+#if defined(USC_TEST_UNDER_ASAN)
+// ASan owns malloc (replacing it crashes the sanitizer's start-up, finding F7), but its allocator
+// calls a hook on every allocation, operator new and Eigen's aligned buffers included.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*, size_t),
+                                                         void (*)(const volatile void*));
+static void asan_malloc_hook(const volatile void*, size_t) { note_alloc(); }
+[[maybe_unused]] static const int g_hook_installed = __sanitizer_install_malloc_and_free_hooks(asan_malloc_hook, nullptr);
+#else
+extern "C" void* __libc_malloc(size_t);
+extern "C" void* __libc_calloc(size_t, size_t);
+extern "C" void* __libc_realloc(void*, size_t);
+extern "C" void* __libc_memalign(size_t, size_t);
 
 void* operator new(size_t n) {
   note_alloc();
@@ -59,6 +76,7 @@ extern "C" void* aligned_alloc(size_t align, size_t n) {
   note_alloc();
   return __libc_memalign(align, n);
 }
+#endif
 
 namespace usc {
 namespace {
