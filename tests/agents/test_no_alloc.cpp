@@ -33,11 +33,9 @@ static inline void note_alloc() {
 
 #if defined(USC_TEST_UNDER_ASAN)
 // ASan owns malloc (replacing it crashes the sanitizer's start-up, finding F7), but its allocator
-// calls a hook on every allocation, operator new and Eigen's aligned buffers included.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*, size_t),
-                                                         void (*)(const volatile void*));
-static void asan_malloc_hook(const volatile void*, size_t) { note_alloc(); }
-[[maybe_unused]] static const int g_hook_installed = __sanitizer_install_malloc_and_free_hooks(asan_malloc_hook, nullptr);
+// calls this weak hook on every allocation, operator new and Eigen's aligned buffers included.
+// (__sanitizer_install_malloc_and_free_hooks returns 0 in GCC 12's runtime: not installed.)
+extern "C" void __sanitizer_malloc_hook(const volatile void*, size_t) { note_alloc(); }
 #else
 extern "C" void* __libc_malloc(size_t);
 extern "C" void* __libc_calloc(size_t, size_t);
@@ -81,12 +79,18 @@ extern "C" void* aligned_alloc(size_t align, size_t n) {
 namespace usc {
 namespace {
 
+// The compiler may drop an allocation whose pointer is never used; storing it here keeps it.
+void* volatile g_sink = nullptr;
+
 TEST(NoAlloc, CounterSeesAllocations) {
   long n = 0;
   {
     test::AllocCount c;
     auto* v = new std::vector<int>(100);
+    g_sink = v;
+    g_sink = v->data();
     void* m = std::malloc(64);
+    g_sink = m;
     n = c.count();
     delete v;
     std::free(m);
