@@ -128,6 +128,7 @@ UpdateStats ActorCriticAgent::update() {
   qr_targ_.forward(targ_w_);
   y_r_ = batch_.rew + static_cast<float>(cfg_.gamma) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
   qc_targ_.forward(targ_w_);
+  if (cfg_.cost_target_floor) targ_w_.a.back() = targ_w_.a.back().cwiseMax(0.0f);
   y_c_ = batch_.cost + static_cast<float>(cfg_.gamma_cost) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
 
   // pi(s) with the current actor: CSC's policy OOD actions and the actor step below.

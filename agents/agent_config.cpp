@@ -93,6 +93,7 @@ std::vector<ConfigField> describe(AgentConfig& c) {
       num("last_layer_init", &c.last_layer_init, 0, 1, "head weights ~ U(-x, x)"),
       num("gamma", &c.gamma, 0, 1, "reward discount"),
       num("gamma_cost", &c.gamma_cost, 0, 1, "cost discount"),
+      flag("cost_target_floor", &c.cost_target_floor, "bootstrap max(0, Qbar_C) in the cost target"),
       num("tau", &c.tau, 0, 1, "Polyak rate of the targets"),
       num("batch", &c.batch, 1, 1 << 16, "minibatch size"),
       num("replay_capacity", &c.replay_capacity, 1, 1e9, "replay buffer capacity (transitions)"),

@@ -26,6 +26,9 @@ struct AgentConfig {
 
   double gamma = 0.99;
   double gamma_cost = 0.99;
+  // Bootstrap the cost target from max(0, Qbar_C): costs are non-negative, so is their value. Off = as
+  // written in the references (docs/agents.md, "Observed behaviour").
+  bool cost_target_floor = false;
   double tau = 0.005;              // Polyak rate of all three targets, after every update
 
   int batch = 256;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "agents/actor_critic_agent.h"
 #include "common/error.h"
@@ -233,6 +234,41 @@ TEST(AgentConfig, ReflectionSetsValidatesAndNamesTheField) {
 TEST(AgentConfig, AlgoNames) {
   for (Algo a : {Algo::DDPG, Algo::SC, Algo::CSC, Algo::USC_NR, Algo::USC}) EXPECT_EQ(parse_algo(to_string(a)), a);
   EXPECT_THROW(parse_algo("SC"), UscError);
+}
+
+// Zero costs on non-terminal transitions: the true cost value is 0 everywhere. USC's term as written
+// lowers Q_C at random actions and the bootstrap carries that to the data (docs/agents.md); with
+// cost_target_floor the targets stay >= 0, so Q_C on the data stays near 0.
+TEST(Agents, CostTargetFloorStopsTheCostValueDriftingBelowZero) {
+  auto mean_q_cost = [](bool floor) {
+    AgentConfig cfg = test::toy_config(Algo::USC_NR, 3, 2);
+    cfg.gamma_cost = 0.99;
+    cfg.lambda_init = cfg.lambda_max = 1.0;   // the actor seeks low Q_C, so the bootstrap follows the drift
+    cfg.lambda_lr = 0.0;
+    cfg.cost_target_floor = floor;
+    ActorCriticAgent agent(cfg, 5);
+    Rng rng(6);
+    std::vector<float> o(3), o2(3), a(2);
+    for (int t = 0; t < 2000; ++t) {
+      for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+      for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
+      agent.random_action(a.data());
+      agent.store(o.data(), a.data(), 0.0f, 0.0f, o2.data(), false);
+    }
+    for (int i = 0; i < 1500; ++i) agent.update();
+    Eigen::MatrixXf S(3, 500), A(2, 500);
+    for (int j = 0; j < 500; ++j) {
+      for (int i = 0; i < 3; ++i) S(i, j) = static_cast<float>(rng.uniform(-1, 1));
+      for (int i = 0; i < 2; ++i) A(i, j) = static_cast<float>(rng.uniform(-1, 1));
+    }
+    Eigen::VectorXf q;
+    agent.cost_values(S, A, q);
+    return static_cast<double>(q.mean());
+  };
+  const double as_written = mean_q_cost(false), floored = mean_q_cost(true);
+  std::printf("mean Q_C: as written %.4f, floored %.4f\n", as_written, floored);
+  EXPECT_LT(as_written, -0.05);
+  EXPECT_GT(floored, -0.02);
 }
 
 }  // namespace
