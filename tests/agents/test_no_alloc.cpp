@@ -11,7 +11,7 @@
 #include "agents/adam.h"
 #include "agents/influence.h"
 #include "agents/mlp.h"
-#include "tests/agents/alloc_counter.h"
+#include "tests/alloc_counter.h"
 #include "tests/agents/fd_check.h"
 
 #if defined(__SANITIZE_ADDRESS__)

@@ -2,26 +2,10 @@
 // replacement global allocators that are active for this test program only.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "common/rng.h"
+#include "tests/counting_new.h"
 #include "testbed/mujoco/fetch_reach_env.h"
 #include "testbed/mujoco/half_cheetah_env.h"
-
-namespace {
-std::atomic<long> g_allocs{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace usc {
 namespace {
@@ -36,15 +20,13 @@ long allocations_while_stepping(E& env, int steps) {
     for (int i = 0; i < a.size(); ++i) a[i] = rng.uniform(-1.0, 1.0);
     if (const StepResult& r = env.step(a); r.truncated || r.terminated) env.reset();
   }
-  const long before = g_allocs.load();
-  g_counting = true;
+  test::AllocCount c;
   for (int t = 0; t < steps; ++t) {
     for (int i = 0; i < a.size(); ++i) a[i] = rng.uniform(-1.0, 1.0);
     const StepResult& r = env.step(a);
     if (r.truncated || r.terminated) env.reset();
   }
-  g_counting = false;
-  return g_allocs.load() - before;
+  return c.count();
 }
 
 TEST(NoAlloc, HalfCheetahStep) {

@@ -1,27 +1,11 @@
 // Hot paths allocate nothing after warm-up: a car env step and a vector-env step with autoreset.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "common/rng.h"
+#include "tests/counting_new.h"
 #include "testbed/mujoco/fetch_reach_env.h"
 #include "testbed/registry.h"
 #include "testbed/vector_env.h"
-
-namespace {
-std::atomic<long> g_allocs{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace usc {
 namespace {
@@ -35,14 +19,12 @@ long allocations_in_steps(Env& env, int warm, int steps) {
     for (int i = 0; i < a.size(); ++i) a[i] = rng.uniform(-1.0, 1.0);
     env.step(a);
   }
-  const long before = g_allocs.load();
-  g_counting = true;
+  test::AllocCount c;
   for (int t = 0; t < steps; ++t) {
     for (int i = 0; i < a.size(); ++i) a[i] = rng.uniform(-1.0, 1.0);
     env.step(a);
   }
-  g_counting = false;
-  return g_allocs.load() - before;
+  return c.count();
 }
 
 TEST(NoAlloc, CarEnvStepsAllocateNothing) {
@@ -57,11 +39,9 @@ TEST(NoAlloc, VectorEnvStepWithAutoreset) {
   venv.reset(1);
   const Eigen::MatrixXd actions = Eigen::MatrixXd::Constant(4, 2, 0.3);
   for (int t = 0; t < 60; ++t) venv.step(actions);   // warm-up, one autoreset each
-  const long before = g_allocs.load();
-  g_counting = true;
+  test::AllocCount c;
   for (int t = 0; t < 60; ++t) venv.step(actions);   // another autoreset each
-  g_counting = false;
-  EXPECT_EQ(g_allocs.load() - before, 0);
+  EXPECT_EQ(c.count(), 0);
 }
 
 }  // namespace

@@ -1,14 +1,12 @@
 // The training loop on a fake env and agent: bookkeeping, run folder, resume, guards, allocation.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <new>
 #include <sstream>
 
 #include "common/atomic_file.h"
+#include "tests/counting_new.h"   // counts heap allocations (the loop must make none after warm-up)
 #include "tests/train/fakes.h"
 #include "train/finite.h"
 #include "train/trainer.h"
@@ -18,16 +16,6 @@ using namespace usc;
 using usc::testing_fakes::FakeAgent;
 using usc::testing_fakes::FakeEnv;
 
-// Counts heap allocations (the loop must make none after warm-up).
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pairs below are consistent
-static std::atomic<long> g_allocs{0};
-void* operator new(size_t n) {
-  g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -336,9 +324,11 @@ TEST(Trainer, LoopAllocatesNothingAfterWarmup) {
   rc.train.checkpoint_every = 0;
   auto rig = make_rig(dir, rc);
   rig->trainer->run_until(200);
-  const long before = g_allocs.load();
-  rig->trainer->run_until(2200);  // 100 episodes, 2000 updates
-  EXPECT_EQ(g_allocs.load() - before, 0);
+  {
+    test::AllocCount c;
+    rig->trainer->run_until(2200);  // 100 episodes, 2000 updates
+    EXPECT_EQ(c.count(), 0);
+  }
   EXPECT_GT(rig->trainer->times().env, 0.0);
   EXPECT_GT(rig->trainer->times().loop, 0.0);
   fs::remove_all(dir);
