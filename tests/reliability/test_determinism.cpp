@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/reliability/run_logs.h"
 #include "tests/reliability/usc_process.h"
 
 namespace fs = std::filesystem;
@@ -22,32 +23,6 @@ namespace {
 const std::vector<std::string> kEnvs = {"CarGoal0",   "CarGoal1",   "CarGoal2",           "CarButton0",
                                         "CarButton1", "CarButton2", "HalfCheetahVelocity", "FetchReachSafe"};
 const std::vector<std::string> kAgents = {"ddpg", "sc", "csc", "usc-nr", "usc"};
-
-// progress.csv without the wall-clock columns (Time, Time/FPS: the last two).
-std::string curve_without_clock(const std::string& csv) {
-  std::string out;
-  for (const auto& line : lines_of(csv)) {
-    std::string l = line;
-    for (int k = 0; k < 2; ++k) {
-      const auto p = l.rfind(',');
-      if (p != std::string::npos) l.resize(p);
-    }
-    out += l + "\n";
-  }
-  return out;
-}
-
-// metrics.jsonl without timings.
-std::string stats_without_timings(const std::string& jsonl) {
-  std::string out;
-  for (const auto& line : lines_of(jsonl)) {
-    if (line.empty()) continue;
-    auto j = nlohmann::json::parse(line);
-    for (const char* k : {"time", "steps_per_s", "updates_per_s", "time_fraction", "loop_overhead_percent"}) j.erase(k);
-    out += j.dump() + "\n";
-  }
-  return out;
-}
 
 struct RunPrint {
   std::string parameter_hash, curve, stats, final_test;
@@ -78,8 +53,8 @@ class TrainRun {
     const auto f = nlohmann::json::parse(r.last_out_line());
     p.parameter_hash = f.at("parameter_hash").get<std::string>();
     p.final_test = f.at("final_test").dump();
-    p.curve = curve_without_clock(slurp(dir_ + "/progress.csv"));
-    p.stats = stats_without_timings(slurp(dir_ + "/metrics.jsonl"));
+    p.curve = progress_without_clock(slurp(dir_ + "/progress.csv"));
+    p.stats = metrics_without_timings(slurp(dir_ + "/metrics.jsonl"));
     EXPECT_GE(lines_of(p.curve).size(), 4u) << label_;
     return p;
   }

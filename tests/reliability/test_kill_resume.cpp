@@ -15,6 +15,7 @@
 
 #include "common/atomic_file.h"
 #include "common/rng.h"
+#include "tests/reliability/run_logs.h"
 #include "tests/reliability/usc_process.h"
 #include "train/checkpoint_store.h"
 
@@ -41,26 +42,6 @@ int64_t last_logged_step(const std::string& run) {
   const std::string line = csv.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1));
   if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0]))) return 0;
   return std::atoll(line.c_str());
-}
-
-std::string without_clock(const std::string& csv) {
-  std::string out;
-  for (auto l : lines_of(csv)) {
-    for (int k = 0; k < 2; ++k) if (auto p = l.rfind(','); p != std::string::npos) l.resize(p);
-    out += l + "\n";
-  }
-  return out;
-}
-
-std::string without_timings(const std::string& jsonl) {
-  std::string out;
-  for (const auto& l : lines_of(jsonl)) {
-    if (l.empty()) continue;
-    auto j = nlohmann::json::parse(l);
-    for (const char* k : {"time", "steps_per_s", "updates_per_s", "time_fraction", "loop_overhead_percent"}) j.erase(k);
-    out += j.dump() + "\n";
-  }
-  return out;
 }
 
 uint64_t kill_seed() {
@@ -138,9 +119,10 @@ TEST(KillAndResume, SigkillAtRandomMomentsLosesOnlyTheStepsSinceTheLastCheckpoin
   EXPECT_EQ(fin["episodes"], ref_final["episodes"]);
   EXPECT_EQ(fin["updates"], ref_final["updates"]);
   EXPECT_EQ(fin["final_test"], ref_final["final_test"]);
-  EXPECT_EQ(without_clock(usc::read_file(run + "/progress.csv")), without_clock(usc::read_file(ref + "/progress.csv")));
-  EXPECT_EQ(without_timings(usc::read_file(run + "/metrics.jsonl")),
-            without_timings(usc::read_file(ref + "/metrics.jsonl")));
+  EXPECT_EQ(progress_without_clock(usc::read_file(run + "/progress.csv")),
+            progress_without_clock(usc::read_file(ref + "/progress.csv")));
+  EXPECT_EQ(metrics_without_timings(usc::read_file(run + "/metrics.jsonl")),
+            metrics_without_timings(usc::read_file(ref + "/metrics.jsonl")));
   // The run folder is complete and holds nothing half-written.
   for (const char* e : {"config.json", "progress.csv", "metrics.jsonl", "final.json", "agent.bin", "checkpoints"})
     EXPECT_TRUE(fs::exists(run + "/" + e)) << e;
