@@ -67,13 +67,10 @@ void Mlp::forward(MlpWork& w) const {
 }
 
 void Mlp::forward_from_z1(MlpWork& w) const {
-  const int L = layers();
-  if (L == 1) {
-    if (head_ == Head::Tanh) w.a[1] = w.a[1].array().tanh().matrix();
-    return;
-  }
-  w.a[1] = w.a[1].cwiseMax(0.0f);
-  for (int l = 2; l <= L; ++l) layer_forward(w, l);
+  // Layer 1's activation, which forward() fuses into the product.
+  if (layers() > 1) w.a[1] = w.a[1].cwiseMax(0.0f);
+  else if (head_ == Head::Tanh) w.a[1] = w.a[1].array().tanh().matrix();
+  for (int l = 2; l <= layers(); ++l) layer_forward(w, l);
 }
 
 void Mlp::backprop(MlpWork& w, bool input_grad) const {
