@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 USC=${USC:-build/usc}
-OUT=$1; AGENTS=$2; SEEDS=$3; STEPS=${4:-60000}; shift 4 || shift $#
+OUT=$1; AGENTS=$2; SEEDS=$3; STEPS=${4:-60000}; shift $(( $# < 4 ? $# : 4 ))   # the rest go to usc train
 mkdir -p "$OUT"
 run_one() {   # agent seed
   local dir="$OUT/$1-s$2"

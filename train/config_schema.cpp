@@ -41,7 +41,6 @@ std::string range_text(const SchemaField& f) {
   return "any number";
 }
 
-
 std::string last_part(const std::string& key) {
   const auto p = key.find('.');
   return p == std::string::npos ? key : key.substr(p + 1);
