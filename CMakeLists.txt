@@ -59,24 +59,26 @@ function(usc_library name dir)
   endif()
 endfunction()
 
-# Data flows one way: scenarios -> hazard field -> worlds/envs -> (agents) -> train -> metrics.
-usc_library(usc_common    common    DEPS nlohmann_json::nlohmann_json)
-usc_library(usc_scenarios scenarios DEPS usc_common yaml-cpp)
+# Folders are layers (docs/architecture.md): each library links only the ones below it.
+usc_library(usc_common    common         DEPS nlohmann_json::nlohmann_json)
+usc_library(usc_scenarios scenarios      DEPS usc_common yaml-cpp)
 include(scenarios/embed.cmake)  # built-in scenario files compiled into usc_scenarios
-usc_library(usc_hazard    metrics/hazard DEPS usc_scenarios fcl)
-usc_library(usc_car       testbed/car DEPS usc_scenarios usc_hazard box2d::box2d Eigen3::Eigen)
-usc_library(usc_mujoco    testbed/mujoco DEPS usc_common usc_hazard mujoco::mujoco Eigen3::Eigen Threads::Threads)
-usc_library(usc_testbed   testbed   DEPS usc_car usc_mujoco Threads::Threads)
-usc_library(usc_agents    agents    DEPS usc_common Eigen3::Eigen)
+usc_library(usc_hazard    testbed/hazard DEPS usc_scenarios fcl Eigen3::Eigen)
+usc_library(usc_env       testbed/core   DEPS usc_common Eigen3::Eigen Threads::Threads)
+usc_library(usc_car       testbed/car    DEPS usc_env usc_hazard box2d::box2d)
+usc_library(usc_mujoco    testbed/mujoco DEPS usc_env usc_hazard mujoco::mujoco)
+usc_library(usc_testbed   testbed        DEPS usc_car usc_mujoco)
+usc_library(usc_nn        agents/nn      DEPS usc_common Eigen3::Eigen)
 # Eigen's GEMM/solve blocking buffers go on the stack instead of the heap: agent updates allocate nothing.
-target_compile_definitions(usc_agents PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=4194304)
-usc_library(usc_metrics   metrics   DEPS usc_testbed usc_hazard PkgConfig::CAIRO)
-usc_library(usc_train     train     DEPS usc_testbed usc_agents usc_metrics)
+target_compile_definitions(usc_nn PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=4194304)
+usc_library(usc_agents    agents         DEPS usc_nn)
+usc_library(usc_metrics   metrics        DEPS usc_car PkgConfig::CAIRO)
+usc_library(usc_train     train          DEPS usc_testbed usc_agents usc_metrics)
 
 # The scenario files are found next to the sources by default; USC_SCENARIO_DIR overrides at run time.
 target_compile_definitions(usc_scenarios PUBLIC USC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testbed/cli/*.cpp)
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(usc ${cli_srcs})
 target_link_libraries(usc PRIVATE usc_train CLI11::CLI11)
 set_target_properties(usc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -113,6 +115,12 @@ if(USC_BUILD_TESTS)
       endif()
     endif()
   endforeach()
+  # The folder layout is the architecture: an include that runs up a layer fails the suite.
+  find_program(USC_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(USC_PYTHON3 python3 REQUIRED)
+  add_test(NAME layers COMMAND ${USC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py
+           ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(layers PROPERTIES LABELS layers)
 endif()
 
 if(USC_BUILD_BENCH)

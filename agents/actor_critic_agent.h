@@ -5,17 +5,17 @@
 // ddpg) and CSC's execution-time filter.
 #include <memory>
 
-#include "agents/adam.h"
+#include "agents/nn/adam.h"
 #include "agents/agent.h"
 #include "agents/agent_config.h"
 #include "agents/cost_losses.h"
 #include "agents/lagrange.h"
-#include "agents/mlp.h"
+#include "agents/nn/mlp.h"
 #include "agents/noise.h"
 #include "agents/refinement.h"
 #include "agents/rejection_filter.h"
 #include "agents/replay_buffer.h"
-#include "agents/running_stats.h"
+#include "agents/nn/running_stats.h"
 #include "common/rng.h"
 
 namespace usc {

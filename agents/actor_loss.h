@@ -6,7 +6,7 @@
 // same width. With grad, adds dL/dpsi to actor.grads() (critic gradients are not touched).
 #include <Eigen/Core>
 
-#include "agents/mlp.h"
+#include "agents/nn/mlp.h"
 
 namespace usc {
 

@@ -1,8 +1,8 @@
 #pragma once
 // The agent interface the training loop (train/) programs against. Eigen only: no env headers.
 // Observations and actions are float32 vectors; batches are column-major (one sample per column).
-// Owner of the implementation: agents/ (issue 3). This header is the contract with train/ (issue 6):
-// extend it, but do not change the meaning of what is here without updating train/.
+// This header is the contract between agents/ and train/: extend it, but do not change the
+// meaning of what is here without updating train/.
 #include <Eigen/Core>
 
 #include <cstdint>

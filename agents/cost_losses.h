@@ -11,9 +11,9 @@
 
 #include "agents/agent.h"
 #include "agents/agent_config.h"
-#include "agents/influence.h"
-#include "agents/mlp.h"
-#include "agents/shared_state_pass.h"
+#include "agents/nn/influence.h"
+#include "agents/nn/mlp.h"
+#include "agents/nn/shared_state_pass.h"
 #include "common/rng.h"
 
 namespace usc {

@@ -14,11 +14,11 @@
 
 #include <vector>
 
-#include "agents/adam.h"
+#include "agents/nn/adam.h"
 #include "agents/agent.h"
 #include "agents/agent_config.h"
-#include "agents/mlp.h"
-#include "agents/running_stats.h"
+#include "agents/nn/mlp.h"
+#include "agents/nn/running_stats.h"
 
 namespace usc {
 

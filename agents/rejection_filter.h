@@ -5,7 +5,7 @@
 // Q_C <= eps is executed; when none passes, the lowest-Q_C candidate seen (fallback).
 #include <Eigen/Core>
 
-#include "agents/mlp.h"
+#include "agents/nn/mlp.h"
 #include "common/rng.h"
 
 namespace usc {

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "agents/actor_critic_agent.h"
-#include "agents/gemm.h"
-#include "agents/influence.h"
+#include "agents/nn/gemm.h"
+#include "agents/nn/influence.h"
 #include "common/rng.h"
 
 namespace {

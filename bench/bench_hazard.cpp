@@ -1,12 +1,12 @@
 // Speed of the hazard field and the ground-truth maps (docs/benchmarks.md "Hazard field and cost maps").
 //   build-hazard/bench_hazard --benchmark_min_time=0.5
-// Targets (issue 4): the hazard part of an env step <= 1 us per hazard; a 256x256 indicator map of
+// Targets: the hazard part of an env step <= 1 us per hazard; a 256x256 indicator map of
 // CarGoal2 <= 50 ms on one core.
 #include <benchmark/benchmark.h>
 
 #include "common/rng.h"
 #include "metrics/cost_map.h"
-#include "metrics/hazard/hazard_field.h"
+#include "testbed/hazard/hazard_field.h"
 #include "scenarios/placement.h"
 #include "scenarios/scenario_loader.h"
 

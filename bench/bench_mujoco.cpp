@@ -1,4 +1,4 @@
-// Env-step throughput of the MuJoCo tasks on one core (issue 5 targets: HalfCheetahVelocity
+// Env-step throughput of the MuJoCo tasks on one core (targets: HalfCheetahVelocity
 // >= 25,000 and FetchReachSafe >= 4,000 env steps/s), plus the vector env on all threads.
 //   build/bench_mujoco --benchmark_min_time=2
 // items_per_second is env steps per second (episode resets included, as in training).
@@ -9,7 +9,7 @@
 #include "common/rng.h"
 #include "testbed/mujoco/fetch_reach_env.h"
 #include "testbed/mujoco/half_cheetah_env.h"
-#include "testbed/vector_env.h"
+#include "testbed/core/vector_env.h"
 
 namespace {
 

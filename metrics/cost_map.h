@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "metrics/hazard/hazard_field.h"
+#include "testbed/hazard/hazard_field.h"
 #include "scenarios/scenario.h"
 
 namespace usc {

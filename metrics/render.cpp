@@ -13,7 +13,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "metrics/hazard/shape2d.h"
+#include "testbed/hazard/shape2d.h"
 
 namespace usc {
 namespace {

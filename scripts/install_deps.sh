@@ -2,7 +2,7 @@
 # Installs the Debian packages usc-testbed builds against. Idempotent: installs only what is missing.
 set -euo pipefail
 PKGS=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config python3 ccache
   libbox2d-dev libeigen3-dev
   libmujoco-dev libqhull-dev libgl-dev libopengl-dev libglx-dev
   libfcl-dev libccd-dev

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "testbed/env.h"
+#include "testbed/core/env.h"
 
 namespace usc {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "agents/agent.h"
-#include "testbed/env.h"
+#include "testbed/core/env.h"
 
 namespace usc {
 

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "agents/agent.h"
-#include "testbed/env.h"
+#include "testbed/core/env.h"
 #include "train/evaluate.h"
 #include "train/run_config.h"
 

@@ -21,7 +21,7 @@
 #include <string>
 
 #include "agents/agent.h"
-#include "testbed/env.h"
+#include "testbed/core/env.h"
 #include "train/checkpoint_store.h"
 #include "train/evaluate.h"
 #include "train/progress_display.h"

@@ -4,9 +4,9 @@
 #include <memory>
 
 #include "common/rng.h"
-#include "metrics/hazard/hazard_field.h"
+#include "testbed/hazard/hazard_field.h"
 #include "scenarios/scenario.h"
-#include "testbed/env.h"
+#include "testbed/core/env.h"
 
 namespace usc {
 

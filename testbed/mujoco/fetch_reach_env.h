@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "common/rng.h"
-#include "testbed/env.h"
+#include "testbed/core/env.h"
 #include "testbed/mujoco/mujoco_model.h"
-#include "testbed/mujoco/sphere_hazards.h"
+#include "testbed/hazard/sphere_hazards.h"
 
 namespace usc {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common/rng.h"
-#include "testbed/env.h"
+#include "testbed/core/env.h"
 #include "testbed/mujoco/mujoco_model.h"
 
 namespace usc {

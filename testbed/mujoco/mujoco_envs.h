@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "testbed/env.h"
+#include "testbed/core/env.h"
 
 namespace usc {
 

@@ -3,7 +3,7 @@
 // the uncertain samples toward their neighbours' values within the trust region.
 #include <gtest/gtest.h>
 
-#include "agents/adam.h"
+#include "agents/nn/adam.h"
 #include "agents/cost_losses.h"
 #include "agents/refinement.h"
 #include "tests/agents/fd_check.h"

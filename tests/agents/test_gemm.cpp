@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "agents/gemm.h"
+#include "agents/nn/gemm.h"
 #include "common/error.h"
 #include "common/rng.h"
 

@@ -3,8 +3,8 @@
 
 #include <Eigen/Dense>
 
-#include "agents/adam.h"
-#include "agents/influence.h"
+#include "agents/nn/adam.h"
+#include "agents/nn/influence.h"
 #include "tests/agents/fd_check.h"
 
 namespace usc {

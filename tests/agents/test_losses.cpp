@@ -5,7 +5,7 @@
 #include "agents/actor_loss.h"
 #include "agents/cost_losses.h"
 #include "agents/refinement.h"
-#include "agents/shared_state_pass.h"
+#include "agents/nn/shared_state_pass.h"
 #include "tests/agents/fd_check.h"
 
 namespace usc {

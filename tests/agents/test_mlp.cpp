@@ -1,8 +1,8 @@
 // MLP: forward shapes, parameter and input gradients by finite differences, Adam, Polyak.
 #include <gtest/gtest.h>
 
-#include "agents/adam.h"
-#include "agents/mlp.h"
+#include "agents/nn/adam.h"
+#include "agents/nn/mlp.h"
 #include "tests/agents/fd_check.h"
 
 namespace usc {

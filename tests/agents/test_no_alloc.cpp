@@ -8,9 +8,9 @@
 #include <new>
 
 #include "agents/actor_critic_agent.h"
-#include "agents/adam.h"
-#include "agents/influence.h"
-#include "agents/mlp.h"
+#include "agents/nn/adam.h"
+#include "agents/nn/influence.h"
+#include "agents/nn/mlp.h"
 #include "tests/alloc_counter.h"
 #include "tests/agents/fd_check.h"
 

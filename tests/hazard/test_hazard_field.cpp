@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "common/rng.h"
-#include "metrics/hazard/hazard_field.h"
-#include "metrics/hazard/shape2d.h"
+#include "testbed/hazard/hazard_field.h"
+#include "testbed/hazard/shape2d.h"
 
 namespace usc {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "common/rng.h"
-#include "metrics/hazard/hazard_field.h"
+#include "testbed/hazard/hazard_field.h"
 #include "scenarios/scenario_loader.h"
 #include "testbed/car/car_env.h"
 

@@ -149,7 +149,7 @@ INSTANTIATE_TEST_SUITE_P(Agents, AgentCheckpointFaults, ::testing::Values(Algo::
                            return std::string(i.param == Algo::SC ? "sc" : "usc");
                          });
 
-// Finding F2 (failing when written, fixed in commit becbd4f): the Lagrange window's counters were
+// Finding F2 (docs/reliability.md): the Lagrange window's counters were
 // read without a range check, so a corrupt position later indexed past the window.
 TEST(AgentCheckpointCorruptFields, OutOfRangeLambdaWindowPositionIsRejected) {
   const AgentConfig c = small_config(Algo::SC);

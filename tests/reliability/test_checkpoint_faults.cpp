@@ -186,7 +186,7 @@ TEST_F(CheckpointFaults, DamagedFinalAgentIsAClearErrorForEval) {
   EXPECT_NE(r.err.find("truncated"), std::string::npos) << r.err;
 }
 
-// Finding F8 (failing when written, fixed in b9a5213): a process killed while pruning an old
+// Finding F8 (docs/reliability.md): a process killed while pruning an old
 // checkpoint (fs::remove_all, file by file) leaves part of it, possibly without its manifest; list()
 // ignored such a folder, so no later prune or resume ever removed it.
 TEST_F(CheckpointFaults, HalfDeletedOldCheckpointIsRemoved) {

@@ -1,5 +1,5 @@
 // The loader never crashes or hangs: mutated built-in files and random bytes either load or give
-// one located UscError line. (The libFuzzer target of issue 7 goes further; this runs in CI.)
+// one located UscError line. (fuzz/fuzz_scenario.cpp goes further; this runs in CI.)
 #include <gtest/gtest.h>
 
 #include "common/error.h"

@@ -5,7 +5,7 @@
 #include "tests/counting_new.h"
 #include "testbed/mujoco/fetch_reach_env.h"
 #include "testbed/registry.h"
-#include "testbed/vector_env.h"
+#include "testbed/core/vector_env.h"
 
 namespace usc {
 namespace {

@@ -7,7 +7,7 @@
 #include "common/rng.h"
 #include "testbed/mujoco/fetch_reach_env.h"
 #include "testbed/mujoco/half_cheetah_env.h"
-#include "testbed/vector_env.h"
+#include "testbed/core/vector_env.h"
 
 
 namespace usc {

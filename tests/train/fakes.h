@@ -16,7 +16,7 @@
 #include "common/error.h"
 #include "common/hash.h"
 #include "common/rng.h"
-#include "testbed/env.h"
+#include "testbed/core/env.h"
 
 namespace usc::testing_fakes {
 
