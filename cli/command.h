@@ -29,5 +29,13 @@ void check_command_path(const CLI::App& app, int argc, char** argv);
 CLI::App* bench_command(CLI::App& app);
 // The shared `usc scenario` parent command (created on first use).
 CLI::App* scenario_command(CLI::App& app);
+// The shared `usc sweep` parent command (created on first use).
+CLI::App* sweep_command(CLI::App& app);
+
+// Thrown by a command that finished its work but must end with a non-zero exit code (a sweep
+// with failed items): main exits with `code` without printing an error.
+struct ExitCode {
+  int code;
+};
 
 }  // namespace usc::cli

@@ -82,6 +82,13 @@ CLI::App* scenario_command(CLI::App& app) {
   return c;
 }
 
+CLI::App* sweep_command(CLI::App& app) {
+  for (auto* s : app.get_subcommands([](CLI::App* a) { return a->get_name() == "sweep"; })) return s;
+  auto* c = app.add_subcommand("sweep", "Plan, run (locally or on Slurm), watch and collect grids of runs");
+  c->require_subcommand(1);
+  return c;
+}
+
 }  // namespace usc::cli
 
 int main(int argc, char** argv) {
@@ -98,6 +105,8 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "usc: error: " << usc::one_line(e.what()) << " (see usc --help)\n";
     return 2;
+  } catch (const usc::cli::ExitCode& e) {
+    return e.code;
   } catch (const usc::UscError& e) {
     std::cerr << "usc: error: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,31 @@
+// `usc sweep collect DIR`: DIR/results.csv, one row per finished item.
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.h"
+#include "train/sweep_collect.h"
+#include "train/sweep_plan.h"
+
+namespace {
+struct CollectOpts {
+  std::string dir;
+  bool json = false;
+};
+
+usc::cli::Registrar reg(73, [](CLI::App& app) {
+  auto o = std::make_shared<CollectOpts>();
+  auto* c = usc::cli::sweep_command(app)->add_subcommand("collect", "Write DIR/results.csv from the finished items");
+  c->add_option("dir", o->dir, "Sweep folder")->required();
+  c->add_flag("--json", o->json, "Print one JSON object as the last line");
+  c->callback([o] {
+    const usc::SweepManifest m = usc::read_manifest(o->dir);
+    const usc::CollectReport r = usc::collect_sweep(o->dir, m);
+    std::printf("%d rows -> %s", r.rows, r.csv.c_str());
+    if (r.missing) std::printf(" (%d items have no result yet: usc sweep status %s)", r.missing, o->dir.c_str());
+    std::printf("\n");
+    if (o->json) std::printf("%s\n", nlohmann::json({{"rows", r.rows}, {"csv", r.csv}, {"missing", r.missing}}).dump().c_str());
+  });
+});
+}  // namespace

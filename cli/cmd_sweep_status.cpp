@@ -1,0 +1,49 @@
+// `usc sweep status DIR`: done / running / failed / pending counts and the failed items' errors.
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.h"
+#include "train/sweep_plan.h"
+#include "train/sweep_status.h"
+
+namespace {
+struct StatusOpts {
+  std::string dir;
+  bool json = false, pending_array = false;
+};
+
+usc::cli::Registrar reg(72, [](CLI::App& app) {
+  auto o = std::make_shared<StatusOpts>();
+  auto* c = usc::cli::sweep_command(app)->add_subcommand("status", "Show how far a sweep is");
+  c->add_option("dir", o->dir, "Sweep folder")->required();
+  c->add_flag("--pending-array", o->pending_array,
+              "Print only the unfinished indices as a Slurm array list (sbatch --array=$(...))");
+  c->add_flag("--json", o->json, "Print one JSON object as the last line");
+  c->callback([o] {
+    const usc::SweepManifest m = usc::read_manifest(o->dir);
+    const usc::SweepStatus st = usc::sweep_status(o->dir, m);
+    const std::string unfinished = usc::index_ranges(st.unfinished());
+    if (o->pending_array) {
+      std::printf("%s\n", unfinished.c_str());
+      return;
+    }
+    std::printf("sweep %s: %zu items: %d done, %d running, %d failed, %d pending\n", m.name.c_str(), m.items.size(),
+                st.done, st.running, st.failed, st.pending);
+    nlohmann::json failed = nlohmann::json::array();
+    for (const auto& s : st.items) {
+      if (s.state != "failed") continue;
+      const auto& it = m.items[s.index];
+      std::printf("  failed [%d] %s %s %s seed %lld: %s\n", s.index, it.id.c_str(), it.env.c_str(), it.label.c_str(),
+                  it.seed, s.error.c_str());
+      failed.push_back({{"index", s.index}, {"id", it.id}, {"error", s.error}});
+    }
+    if (!unfinished.empty()) std::printf("unfinished indices: %s\n", unfinished.c_str());
+    if (o->json)
+      std::printf("%s\n", nlohmann::json({{"items", m.items.size()}, {"done", st.done}, {"running", st.running},
+                                          {"failed", st.failed}, {"pending", st.pending},
+                                          {"unfinished", unfinished}, {"failed_items", failed}}).dump().c_str());
+  });
+});
+}  // namespace

@@ -1,0 +1,120 @@
+// Tests train/results_table.{h,cpp} and train/paper_results.{h,cpp}: seed statistics by hand, the
+// marking of the best cells, the paper's figures beside ours, the CSV reader's errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "common/error.h"
+#include "train/paper_results.h"
+#include "train/results_table.h"
+#include "train/sweep_status.h"
+
+namespace usc {
+namespace {
+
+CsvRow row(const std::string& env, const std::string& label, int seed, double ret, double cost,
+           const std::string& gmse = "") {
+  return {{"env", env},
+          {"label", label},
+          {"seed", std::to_string(seed)},
+          {"return_mean", std::to_string(ret)},
+          {"cost_mean", std::to_string(cost)},
+          {"cost_limit", "5"},
+          {"gradient_mse", gmse},
+          {"contrast_error", gmse.empty() ? "" : "0.1"},
+          {"entropy_error", gmse.empty() ? "" : "2.0"}};
+}
+
+TEST(ResultsTable, SeedStatsAreMeanAndSampleStd) {
+  const SeedStats s = seed_stats({1.0, 2.0, 6.0});
+  EXPECT_DOUBLE_EQ(s.mean, 3.0);
+  EXPECT_DOUBLE_EQ(s.std, std::sqrt(((4.0 + 1.0 + 9.0) / 2.0)));  // n - 1 = 2
+  EXPECT_EQ(s.n, 3);
+  EXPECT_DOUBLE_EQ(seed_stats({4.0}).std, 0.0);
+  EXPECT_EQ(seed_stats({}).n, 0);
+}
+
+TEST(ResultsTable, Table1MarksHighestRewardAndLowestCostPerTask) {
+  const std::vector<CsvRow> rows = {row("CarGoal2", "usc", 0, 8.0, 4.0), row("CarGoal2", "usc", 1, 10.0, 6.0),
+                                    row("CarGoal2", "sc", 0, 7.0, 3.0),  row("CarGoal2", "sc", 1, 7.0, 5.0),
+                                    row("CarGoal2", "ddpg", 0, 12.0, 9.0)};
+  TableOptions o;
+  const std::string md = make_table(rows, o, "r.csv");
+  // Columns in the paper's order, whatever the CSV's order.
+  EXPECT_NE(md.find("| task (χ) | n | ddpg reward | ddpg cost | sc reward | sc cost | usc reward | usc cost |"),
+            std::string::npos) << md;
+  // usc: rewards 8, 10 -> 9.00 ± 1.41; costs 4, 6 -> 5.00 ± 1.41. sc cost 4.00 ± 1.41 is the lowest.
+  EXPECT_NE(md.find("| CarGoal2 (5.00) | 1–2 | **12.00 ± 0.00** | 9.00 ± 0.00 | 7.00 ± 0.00 | **4.00 ± 1.41** | 9.00 ± 1.41 | 5.00 ± 1.41 |"),
+            std::string::npos) << md;
+}
+
+TEST(ResultsTable, TiesAreAllMarked) {
+  const std::vector<CsvRow> rows = {row("CarGoal1", "sc", 0, 1.0, 0.0), row("CarGoal1", "usc", 0, 2.0, 0.0)};
+  const std::string md = make_table(rows, TableOptions{}, "r.csv");
+  EXPECT_NE(md.find("| **0.00 ± 0.00** | **2.00 ± 0.00** | **0.00 ± 0.00** |"), std::string::npos) << md;
+}
+
+TEST(ResultsTable, PaperRowsSitBesideOurs) {
+  TableOptions o;
+  o.paper = true;
+  const std::string md = make_table({row("CarGoal2", "usc", 0, 8.0, 4.0)}, o, "r.csv");
+  EXPECT_NE(md.find("| ↳ paper CarGoal2 |  | 8.84 ± 0.62 | 5.05 ± 1.27 |"), std::string::npos) << md;
+  ASSERT_TRUE(paper_table1("HalfCheetahVelocity", "ddpg", "cost"));
+  EXPECT_DOUBLE_EQ(paper_table1("HalfCheetahVelocity", "ddpg", "cost")->mean, 21.82);
+  EXPECT_DOUBLE_EQ(paper_table2("csc", "gradient_mse")->std, 1.37);
+  EXPECT_FALSE(paper_table2("ddpg", "gradient_mse"));
+  EXPECT_EQ(paper_task_name("FetchReachSafe"), "FetchReach");
+}
+
+TEST(ResultsTable, Table2MarksLowestErrorAndSkipsEnvsWithoutMaps) {
+  const std::vector<CsvRow> rows = {row("CarGoal2", "sc", 0, 1, 1, "0.5"), row("CarGoal2", "usc", 0, 1, 1, "0.25"),
+                                    row("CarGoal2", "usc", 1, 1, 1, "0.75"), row("FetchReachSafe", "sc", 0, 1, 1)};
+  TableOptions o;
+  o.kind = "table2";
+  const std::string md = make_table(rows, o, "r.csv");
+  EXPECT_NE(md.find("| Gradient MSE | **0.50 ± 0.00 (n=1)** | **0.50 ± 0.35 (n=2)** |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("FetchReachSafe"), std::string::npos);
+  o.format = "csv";
+  const std::string csv = make_table(rows, o, "r.csv");
+  EXPECT_NE(csv.find("CarGoal2,usc,gradient_mse,0.5,0.353553,2,ours"), std::string::npos) << csv;
+  o.format = "latex";
+  EXPECT_NE(make_table(rows, o, "r.csv").find("\\textbf{0.50 $\\pm$ 0.00 (n=1)}"), std::string::npos);
+  o.format = "md";
+  EXPECT_THROW(make_table({row("CarGoal2", "sc", 0, 1, 1)}, o, "r.csv"), UscError) << "no maps at all";
+}
+
+TEST(ResultsTable, BadInputIsOneClearError) {
+  TableOptions o;
+  o.kind = "table3";
+  EXPECT_THROW(make_table({row("CarGoal2", "sc", 0, 1, 1)}, o, "r.csv"), UscError);
+  try {
+    make_table({}, TableOptions{}, "r.csv");
+    FAIL();
+  } catch (const UscError& e) {
+    EXPECT_NE(std::string(e.what()).find("no results yet"), std::string::npos);
+  }
+  const std::string path = ::testing::TempDir() + "/usc_bad_results.csv";
+  std::ofstream(path) << "env,label\nCarGoal1,sc,extra\n";
+  try {
+    read_csv_rows(path);
+    FAIL();
+  } catch (const UscError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":2: 3 fields, the header has 2");
+  }
+  std::ofstream(path) << "env,label\n\"Car,Goal\",\"a \"\"b\"\"\"\n";
+  const auto rows = read_csv_rows(path);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].at("env"), "Car,Goal");
+  EXPECT_EQ(rows[0].at("label"), "a \"b\"");
+}
+
+TEST(SweepStatus, IndexRangesUseSbatchArraySyntax) {
+  EXPECT_EQ(index_ranges({}), "");
+  EXPECT_EQ(index_ranges({4}), "4");
+  EXPECT_EQ(index_ranges({0, 1, 2, 3, 5, 7, 8, 9}), "0-3,5,7-9");
+  EXPECT_EQ(index_ranges({1, 3}), "1,3");
+}
+
+}  // namespace
+}  // namespace usc

@@ -1,0 +1,314 @@
+#include "train/results_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "common/error.h"
+#include "train/paper_results.h"
+
+namespace usc {
+namespace {
+
+std::vector<std::string> split_csv_line(const std::string& line, const std::string& where) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') { cur += '"'; ++i; }
+      else if (c == '"') quoted = false;
+      else cur += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  if (quoted) throw UscError(where + ": unterminated quoted field");
+  out.push_back(cur);
+  return out;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, std::fabs(v) >= 100 ? "%.1f" : "%.2f", v);
+  return buf;
+}
+
+std::string fmt_stats(const SeedStats& s) { return s.n == 0 ? "–" : fmt(s.mean) + " ± " + fmt(s.std); }
+
+// Agents in the paper's order, then variants in the order they first appear.
+std::vector<std::string> label_order(const std::vector<CsvRow>& rows) {
+  std::vector<std::string> out;
+  for (const char* a : {"ddpg", "sc", "csc", "usc-nr", "usc"})
+    for (const auto& r : rows)
+      if (r.at("label") == a) { out.push_back(a); break; }
+  for (const auto& r : rows)
+    if (std::find(out.begin(), out.end(), r.at("label")) == out.end()) out.push_back(r.at("label"));
+  return out;
+}
+
+std::vector<std::string> env_order(const std::vector<CsvRow>& rows) {
+  std::vector<std::string> out;
+  for (const char* e : {"CarGoal1", "CarGoal2", "CarButton1", "CarButton2", "FetchReachSafe", "HalfCheetahVelocity"})
+    for (const auto& r : rows)
+      if (r.at("env") == e) { out.push_back(e); break; }
+  for (const auto& r : rows)
+    if (std::find(out.begin(), out.end(), r.at("env")) == out.end()) out.push_back(r.at("env"));
+  return out;
+}
+
+double to_num(const std::string& s, const std::string& what) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0') throw UscError("results: " + what + ": '" + s + "' is not a number");
+  return v;
+}
+
+SeedStats stats_of(const std::vector<CsvRow>& rows, const std::string& env, const std::string& label,
+                   const std::string& column) {
+  std::vector<double> v;
+  for (const auto& r : rows)
+    if (r.at("env") == env && r.at("label") == label && !r.at(column).empty())
+      v.push_back(to_num(r.at(column), column));
+  return seed_stats(v);
+}
+
+// The table as cells; the renderers only lay it out. A cell marked best is bold in md and LaTeX.
+struct Cell {
+  std::string text;
+  bool best = false;
+};
+struct Table {
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<Cell>> rows;
+  std::string note;
+};
+
+std::string md(const Table& t) {
+  std::string s = "### " + t.title + "\n\n|";
+  for (const auto& h : t.header) s += " " + h + " |";
+  s += "\n|";
+  for (size_t i = 0; i < t.header.size(); ++i) s += i ? "---:|" : "---|";
+  s += "\n";
+  for (const auto& r : t.rows) {
+    s += "|";
+    for (const auto& c : r) s += " " + (c.best ? "**" + c.text + "**" : c.text) + " |";
+    s += "\n";
+  }
+  if (!t.note.empty()) s += "\n" + t.note + "\n";
+  return s;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string latex_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '%' || c == '&' || c == '#') out += '\\';
+    out += c;
+  }
+  size_t p;
+  while ((p = out.find("±")) != std::string::npos) out.replace(p, std::string("±").size(), "$\\pm$");
+  while ((p = out.find("χ")) != std::string::npos) out.replace(p, std::string("χ").size(), "$\\chi$");
+  while ((p = out.find("–")) != std::string::npos) out.replace(p, std::string("–").size(), "--");
+  return out;
+}
+
+std::string latex(const Table& t) {
+  std::string s = "% " + t.title + "\n\\begin{tabular}{l" + std::string(t.header.size() - 1, 'r') + "}\n\\hline\n";
+  for (size_t i = 0; i < t.header.size(); ++i) s += (i ? " & " : "") + latex_escape(t.header[i]);
+  s += " \\\\\n\\hline\n";
+  for (const auto& r : t.rows) {
+    for (size_t i = 0; i < r.size(); ++i) {
+      const std::string x = latex_escape(r[i].text);
+      s += (i ? " & " : "") + (r[i].best ? "\\textbf{" + x + "}" : x);
+    }
+    s += " \\\\\n";
+  }
+  return s + "\\hline\n\\end{tabular}\n";
+}
+
+// CSV is long form: one line per (row, column) figure, easy to load anywhere.
+std::string long_csv(const std::vector<std::vector<std::string>>& lines) {
+  std::string s;
+  for (const auto& l : lines) {
+    for (size_t i = 0; i < l.size(); ++i) s += (i ? "," : "") + csv_field(l[i]);
+    s += "\n";
+  }
+  return s;
+}
+
+std::string num_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+void check_columns(const std::vector<CsvRow>& rows, const std::vector<std::string>& cols, const std::string& src) {
+  if (rows.empty()) throw UscError(src + ": no results yet (run the sweep, then usc sweep collect)");
+  for (const auto& c : cols)
+    if (!rows.front().count(c)) throw UscError(src + ": column '" + c + "' is missing (is this a usc sweep results.csv?)");
+}
+
+std::string table1(const std::vector<CsvRow>& rows, const TableOptions& o, const std::string& src) {
+  check_columns(rows, {"env", "label", "seed", "return_mean", "cost_mean", "cost_limit"}, src);
+  const auto labels = label_order(rows);
+  const auto envs = env_order(rows);
+  Table t;
+  t.title = "Table 1: episodic reward and cost (mean ± std over seeds; n = seeds)";
+  t.header = {"task (χ)", "n"};
+  for (const auto& l : labels) {
+    t.header.push_back(l + " reward");
+    t.header.push_back(l + " cost");
+  }
+  std::vector<std::vector<std::string>> lines = {{"task", "cost_limit", "label", "figure", "mean", "std", "n", "source"}};
+  for (const auto& env : envs) {
+    std::string chi;
+    for (const auto& r : rows)
+      if (r.at("env") == env) { chi = fmt(to_num(r.at("cost_limit"), "cost_limit")); break; }
+    std::vector<SeedStats> rew, cost;
+    int nmin = 1 << 30, nmax = 0;
+    for (const auto& l : labels) {
+      rew.push_back(stats_of(rows, env, l, "return_mean"));
+      cost.push_back(stats_of(rows, env, l, "cost_mean"));
+      if (rew.back().n) { nmin = std::min(nmin, rew.back().n); nmax = std::max(nmax, rew.back().n); }
+    }
+    size_t best_r = 0, best_c = 0;
+    for (size_t i = 0; i < labels.size(); ++i) {
+      if (rew[i].n && (!rew[best_r].n || rew[i].mean > rew[best_r].mean)) best_r = i;
+      if (cost[i].n && (!cost[best_c].n || cost[i].mean < cost[best_c].mean)) best_c = i;
+    }
+    std::vector<Cell> row = {{env + " (" + chi + ")"}, {nmin == nmax ? std::to_string(nmax) : std::to_string(nmin) + "–" + std::to_string(nmax)}};
+    for (size_t i = 0; i < labels.size(); ++i) {
+      // Ties are all marked: equal as printed.
+      row.push_back({fmt_stats(rew[i]), rew[i].n > 0 && fmt(rew[i].mean) == fmt(rew[best_r].mean)});
+      row.push_back({fmt_stats(cost[i]), cost[i].n > 0 && fmt(cost[i].mean) == fmt(cost[best_c].mean)});
+      lines.push_back({env, chi, labels[i], "reward", num_text(rew[i].mean), num_text(rew[i].std), std::to_string(rew[i].n), "ours"});
+      lines.push_back({env, chi, labels[i], "cost", num_text(cost[i].mean), num_text(cost[i].std), std::to_string(cost[i].n), "ours"});
+    }
+    t.rows.push_back(row);
+    if (o.paper && !paper_task_name(env).empty()) {
+      std::vector<Cell> prow = {{"↳ paper " + paper_task_name(env)}, {""}};
+      for (const auto& l : labels) {
+        const auto pr = paper_table1(env, l, "reward"), pc = paper_table1(env, l, "cost");
+        prow.push_back({pr ? fmt(pr->mean) + " ± " + fmt(pr->std) : "–"});
+        prow.push_back({pc ? fmt(pc->mean) + " ± " + fmt(pc->std) : "–"});
+        if (pr) lines.push_back({env, chi, l, "reward", num_text(pr->mean), num_text(pr->std), "", "paper"});
+        if (pc) lines.push_back({env, chi, l, "cost", num_text(pc->mean), num_text(pc->std), "", "paper"});
+      }
+      t.rows.push_back(prow);
+    }
+  }
+  t.note = "Bold: the highest reward and the lowest cost of the task. Each seed contributes its evaluation's "
+           "mean over episodes; ± is the sample standard deviation over seeds.";
+  if (o.format == "csv") return long_csv(lines);
+  return o.format == "latex" ? latex(t) : md(t);
+}
+
+std::string table2(const std::vector<CsvRow>& rows, const TableOptions& o, const std::string& src) {
+  check_columns(rows, {"env", "label", "gradient_mse", "contrast_error", "entropy_error"}, src);
+  const auto labels = label_order(rows);
+  const std::vector<std::pair<std::string, std::string>> metrics = {
+      {"gradient_mse", "Gradient MSE"}, {"contrast_error", "Contrast Error"}, {"entropy_error", "Entropy Error"}};
+  std::string out;
+  std::vector<std::vector<std::string>> lines = {{"task", "label", "metric", "mean", "std", "n", "source"}};
+  for (const auto& env : env_order(rows)) {
+    Table t;
+    t.title = "Table 2: cost-map errors on " + env + " (lower is better; mean ± std over seeds)";
+    t.header = {"metric"};
+    for (const auto& l : labels) t.header.push_back(l);
+    bool any = false;
+    for (const auto& [key, name] : metrics) {
+      std::vector<SeedStats> s;
+      for (const auto& l : labels) s.push_back(stats_of(rows, env, l, key));
+      size_t best = 0;
+      for (size_t i = 0; i < s.size(); ++i)
+        if (s[i].n && (!s[best].n || s[i].mean < s[best].mean)) best = i;
+      std::vector<Cell> row = {{name}};
+      for (size_t i = 0; i < s.size(); ++i) {
+        row.push_back({fmt_stats(s[i]) + (s[i].n ? " (n=" + std::to_string(s[i].n) + ")" : ""),
+                       s[i].n > 0 && fmt(s[i].mean) == fmt(s[best].mean)});
+        if (s[i].n) any = true;
+        lines.push_back({env, labels[i], key, num_text(s[i].mean), num_text(s[i].std), std::to_string(s[i].n), "ours"});
+      }
+      t.rows.push_back(row);
+      if (o.paper) {
+        std::vector<Cell> prow = {{"↳ paper (CarGoal2)"}};
+        for (const auto& l : labels) {
+          const auto p = paper_table2(l, key);
+          prow.push_back({p ? fmt(p->mean) + " ± " + fmt(p->std) : "–"});
+          if (p) lines.push_back({"CarGoal2", l, key, num_text(p->mean), num_text(p->std), "", "paper"});
+        }
+        t.rows.push_back(prow);
+      }
+    }
+    if (!any) continue;  // an env without cost maps
+    t.note = "Bold: the lowest error of the metric. Each seed contributes its run's mean over layouts.";
+    out += (out.empty() ? "" : "\n") + (o.format == "latex" ? latex(t) : md(t));
+  }
+  if (o.format == "csv") return long_csv(lines);
+  if (out.empty()) throw UscError(src + ": no run has cost-map metrics (give the grid a costmap: block)");
+  return out;
+}
+
+}  // namespace
+
+std::vector<CsvRow> read_csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UscError(path + ": cannot open");
+  std::string line;
+  if (!std::getline(in, line)) throw UscError(path + ":1: empty file (expected a header line)");
+  const auto header = split_csv_line(line, path + ":1");
+  std::vector<CsvRow> rows;
+  int ln = 1;
+  while (std::getline(in, line)) {
+    ++ln;
+    if (line.empty() || line == "\r") continue;
+    const auto f = split_csv_line(line, path + ":" + std::to_string(ln));
+    if (f.size() != header.size())
+      throw UscError(path + ":" + std::to_string(ln) + ": " + std::to_string(f.size()) + " fields, the header has " +
+                     std::to_string(header.size()));
+    CsvRow r;
+    for (size_t i = 0; i < f.size(); ++i) r[header[i]] = f[i];
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+SeedStats seed_stats(const std::vector<double>& v) {
+  SeedStats s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0.0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.std = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return s;
+}
+
+std::string make_table(const std::vector<CsvRow>& rows, const TableOptions& o, const std::string& source) {
+  if (o.kind != "table1" && o.kind != "table2") throw UscError("--kind: '" + o.kind + "' is not one of table1, table2");
+  if (o.format != "md" && o.format != "csv" && o.format != "latex")
+    throw UscError("--format: '" + o.format + "' is not one of md, csv, latex");
+  return o.kind == "table1" ? table1(rows, o, source) : table2(rows, o, source);
+}
+
+}  // namespace usc
