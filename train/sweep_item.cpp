@@ -66,7 +66,13 @@ nlohmann::json train_or_resume(const SweepItem& it, const ItemPaths& p, const st
   if (training_finished(p.run)) return read_json(p.run + "/final.json");
   if (fs::exists(p.run + "/config.json") && fs::exists(p.run + "/checkpoints")) {
     CheckpointStore store(p.run);
-    if (store.latest_good([](const std::string&) {})) return resume_run(p.run, it.steps);
+    if (store.latest_good([](const std::string&) {})) {
+      // A stopped run (SIGTERM: Slurm's time limit or preemption) wrote a final.json of its own;
+      // without it, resume continues the run or, when it stopped at the end, only finishes it.
+      std::error_code ec;
+      fs::remove(p.run + "/final.json", ec);
+      return resume_run(p.run, it.steps);
+    }
   }
   return train_new_run(request_of(it, progress), p.run, /*force=*/true);
 }
