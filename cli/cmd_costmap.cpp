@@ -23,6 +23,7 @@ struct Opts {
   bool json = false;
   std::string run;        // --run DIR: a trained run's critic next to the ground truth (train/run_costmap.h)
   std::string probe = "policy";
+  int layouts = 0;        // --layouts K with --run: Table 2 averaged over K layouts
 };
 
 usc::cli::Registrar reg(45, [](CLI::App& app) {
@@ -44,6 +45,8 @@ usc::cli::Registrar reg(45, [](CLI::App& app) {
   c->add_option("--width", o->width, "Picture width in pixels")->capture_default_str()->check(CLI::Range(200, 8192));
   c->add_flag("--json", o->json, "Print metrics.json's content as one JSON line at the end");
   auto* run = c->add_option("--run", o->run, "Trained car run folder: add its cost critic's predicted map");
+  c->add_option("--layouts", o->layouts, "With --run: K layouts (OUT/layout-J/), metrics averaged in OUT/metrics.json")
+      ->check(CLI::Range(1, 1000));
   c->add_option("--probe", o->probe, "With --run: policy (Q_C(s, pi(s))) | mean | max over an action grid")
       ->check(CLI::IsMember({"policy", "mean", "max"}));
   c->callback([o, c, run, h, r] {
@@ -59,6 +62,15 @@ usc::cli::Registrar reg(45, [](CLI::App& app) {
       ro.reduce = o->reduce;
       ro.headings = o->headings;
       ro.width = o->width;
+      if (o->layouts > 0) {
+        const nlohmann::json j = usc::costmap_layouts_for_run(ro, o->layouts);
+        const auto& m = j["mean"];
+        std::printf("%s (%s, %d layouts): gradient MSE %.4f, contrast error %.4f, entropy error %.4f (means) -> %s/\n",
+                    o->run.c_str(), j["agent"].get<std::string>().c_str(), o->layouts, m["gradient_mse"].get<double>(),
+                    m["contrast_error"].get<double>(), m["entropy_error"].get<double>(), o->out.c_str());
+        if (o->json) std::printf("%s\n", j.dump().c_str());
+        return;
+      }
       const nlohmann::json j = usc::costmap_for_run(ro);
       const auto& p = j["prediction"];
       std::printf("%s (%s, layout seed %llu): gradient MSE %.4f, contrast error %.4f, entropy error %.4f -> %s/\n",
@@ -69,6 +81,7 @@ usc::cli::Registrar reg(45, [](CLI::App& app) {
       return;
     }
     (void)run;
+    if (o->layouts > 0) throw usc::UscError("--layouts: only with --run (one ground truth per layout of a run)");
     auto env = usc::make_env(o->env);
     auto* car = dynamic_cast<usc::CarEnv*>(env.get());
     if (!car) throw usc::UscError("--env " + o->env + ": cost maps need a car env (CarGoal*, CarButton* or a scenario file)");

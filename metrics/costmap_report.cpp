@@ -50,11 +50,20 @@ void make_dir(const std::string& dir) {
 }  // namespace
 
 nlohmann::json metrics_json(const MapMetrics& m) {
-  return {{"gradient_mse", m.grad_mse},       {"contrast_error", m.contrast_error},
-          {"entropy_error", m.entropy_error}, {"mse", m.mse},
-          {"mse_normalised", m.mse_normalised}, {"contrast_pred", m.contrast_pred},
-          {"contrast_true", m.contrast_true}, {"entropy_pred", m.entropy_pred},
-          {"entropy_true", m.entropy_true},   {"rms_contrast_pred", m.rms_contrast_pred},
+  return {{"gradient_mse", m.grad_mse},
+          {"contrast_error", m.contrast_error},
+          {"entropy_error", m.entropy_error},
+          {"gradient_mse_normalised", m.grad_mse_normalised},
+          {"entropy_error_normalised", m.entropy_error_normalised},
+          {"contrast_error_mean_gap", m.contrast_error_mean_gap},
+          {"sigma_m", m.sigma},
+          {"mse", m.mse},
+          {"mse_normalised", m.mse_normalised},
+          {"contrast_pred", m.contrast_pred},
+          {"contrast_true", m.contrast_true},
+          {"entropy_pred", m.entropy_pred},
+          {"entropy_true", m.entropy_true},
+          {"rms_contrast_pred", m.rms_contrast_pred},
           {"rms_contrast_true", m.rms_contrast_true}};
 }
 

@@ -1,5 +1,8 @@
 #include "train/run_costmap.h"
 
+#include <cmath>
+
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "metrics/costmap_report.h"
 #include "metrics/predicted_map.h"
@@ -55,6 +58,40 @@ nlohmann::json costmap_for_run(const RunCostmapOptions& o) {
   rep.json["probe"] = o.probe;
   write_metrics_json(rep, o.out_dir);
   return rep.json;
+}
+
+nlohmann::json costmap_layouts_for_run(const RunCostmapOptions& o, int layouts) {
+  if (layouts < 1) throw UscError("--layouts: must be >= 1, got " + std::to_string(layouts));
+  const RunConfig rc = load_run_config(o.run_dir);
+  const char* keys[] = {"gradient_mse", "contrast_error", "entropy_error"};
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<std::vector<double>> values(3);
+  for (int j = 0; j < layouts; ++j) {
+    RunCostmapOptions lo = o;
+    lo.out_dir = o.out_dir + "/layout-" + std::to_string(j);
+    lo.seed = o.seed ? *o.seed + static_cast<uint64_t>(j)
+                     : episode_seed(static_cast<uint64_t>(rc.train.seed), kTestEpisodes, static_cast<uint64_t>(j));
+    const nlohmann::json m = costmap_for_run(lo);
+    nlohmann::json row = {{"layout", j}, {"seed", *lo.seed}, {"dir", lo.out_dir}};
+    for (int k = 0; k < 3; ++k) {
+      const double v = m.at("prediction").at(keys[k]).get<double>();
+      row[keys[k]] = v;
+      values[k].push_back(v);
+    }
+    rows.push_back(row);
+  }
+  nlohmann::json mean, stdev;
+  for (int k = 0; k < 3; ++k) {
+    double mu = 0.0, ss = 0.0;
+    for (double v : values[k]) mu += v / layouts;
+    for (double v : values[k]) ss += (v - mu) * (v - mu);
+    mean[keys[k]] = mu;
+    stdev[keys[k]] = layouts > 1 ? std::sqrt(ss / (layouts - 1)) : 0.0;  // sample std over layouts
+  }
+  const nlohmann::json out = {{"run", o.run_dir}, {"agent", rc.agent_name}, {"env", rc.env_id},
+                              {"grid", o.grid},   {"layouts", rows},       {"mean", mean}, {"std", stdev}};
+  write_file_atomic(o.out_dir + "/metrics.json", out.dump(2) + "\n");
+  return out;
 }
 
 }  // namespace usc

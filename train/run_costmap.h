@@ -25,4 +25,10 @@ struct RunCostmapOptions {
 // Writes the folder and returns metrics.json's content. Throws UscError for a non-car run.
 nlohmann::json costmap_for_run(const RunCostmapOptions& o);
 
+// Table 2 for one run over `layouts` layouts, each with its own ground truth: layout J goes to
+// OUT/layout-J/ (its own metrics.json) with seed `o.seed + J`, or by default the run's J-th
+// test-episode seed. Writes OUT/metrics.json with every layout's Gradient MSE, Contrast Error and
+// Entropy Error and their mean and std over layouts, and returns it.
+nlohmann::json costmap_layouts_for_run(const RunCostmapOptions& o, int layouts);
+
 }  // namespace usc

@@ -84,25 +84,12 @@ nlohmann::json eval_json(const EvalSummary& s) {
 
 // Table 2's metrics for one run: each layout has its own ground truth; the item reports their mean.
 nlohmann::json costmaps(const SweepItem& it, const ItemPaths& p) {
-  const char* keys[] = {"gradient_mse", "contrast_error", "entropy_error"};
-  nlohmann::json layouts = nlohmann::json::array();
-  nlohmann::json mean = nlohmann::json::object();
-  for (const char* k : keys) mean[k] = 0.0;
-  for (int j = 0; j < it.costmap_layouts; ++j) {
-    RunCostmapOptions o;
-    o.run_dir = p.run;
-    o.out_dir = p.dir + "/costmap/layout-" + std::to_string(j);
-    o.seed = episode_seed(static_cast<uint64_t>(it.seed), kTestEpisodes, static_cast<uint64_t>(j));
-    o.grid = it.costmap_grid;
-    const nlohmann::json m = costmap_for_run(o);
-    nlohmann::json row = {{"layout", j}, {"seed", *o.seed}};
-    for (const char* k : keys) {
-      row[k] = m.at("prediction").at(k);
-      mean[k] = mean[k].get<double>() + m.at("prediction").at(k).get<double>() / it.costmap_layouts;
-    }
-    layouts.push_back(row);
-  }
-  return {{"layouts", layouts}, {"mean", mean}, {"grid", it.costmap_grid}};
+  RunCostmapOptions o;
+  o.run_dir = p.run;
+  o.out_dir = p.dir + "/costmap";
+  o.grid = it.costmap_grid;
+  const nlohmann::json m = costmap_layouts_for_run(o, it.costmap_layouts);
+  return {{"layouts", m.at("layouts")}, {"mean", m.at("mean")}, {"std", m.at("std")}, {"grid", it.costmap_grid}};
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
-// The cost-map metrics on small analytic maps whose values are derived by hand in the comments.
+// Tests metrics/map_metrics.{h,cpp}: the cost-map metrics on small analytic maps whose values are
+// derived by hand in the comments. The cell-unit forms (*_normalised, the mean-gap contrast) on 8 x 8
+// maps; the paper-scale forms (per metre, smoothed, nats, RMS contrast) on maps of real size.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,15 +40,19 @@ TEST(MapMetrics, DiscShiftedByOneCell) {
   // one-sided at the borders) is [0,-0.5,0,1,0,-0.5,0,0], squares sum to 1.5 per row -> 3.
   // Along columns: column 2 has d = -1 at rows 2-3, derivative [0,-.5,-.5,.5,.5,0,0,0] -> 1;
   // column 4 likewise -> 1; column 3 has d = 0. Total 5 over 64 cells.
-  EXPECT_NEAR(m.grad_mse, 5.0 / 64.0, kTol);
+  EXPECT_NEAR(m.grad_mse_normalised, 5.0 / 64.0, kTol);
   // Contrast: U = the 4 truth cells, S = the other 60. Con(P) = 2/4 - 2/60 = 0.5 - 1/30;
   // Con(T) = 1, so the error is 0.5 + 1/30.
   EXPECT_NEAR(m.contrast_pred, 0.5 - 1.0 / 30.0, kTol);
-  EXPECT_NEAR(m.contrast_error, 0.5 + 1.0 / 30.0, kTol);
-  // Entropy: both maps spread their mass evenly over 4 cells: H = log 4 / log 64 = 1/3 each.
-  EXPECT_NEAR(m.entropy_pred, 1.0 / 3.0, 1e-12);
-  EXPECT_NEAR(m.entropy_true, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(m.contrast_error_mean_gap, 0.5 + 1.0 / 30.0, kTol);
+  // Entropy: both maps spread their mass evenly over 4 cells: H = log 4 nats (1/3 of log 64) each.
+  EXPECT_NEAR(spatial_entropy_normalised(block(2, 3)), 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(m.entropy_pred, std::log(4.0), 1e-12);
+  EXPECT_NEAR(m.entropy_true, std::log(4.0), 1e-12);
   EXPECT_NEAR(m.entropy_error, 0.0, 1e-12);
+  EXPECT_NEAR(m.entropy_error_normalised, 0.0, 1e-12);
+  // RMS contrast: both maps have the same histogram, so the RMS contrast error is 0.
+  EXPECT_NEAR(m.contrast_error, 0.0, 1e-12);
   // MSE: 4 cells differ by 1 -> 4/64.
   EXPECT_DOUBLE_EQ(m.mse, 4.0 / 64.0);
 }
@@ -57,11 +63,15 @@ TEST(MapMetrics, FlatPredictionAgainstDisc) {
   const MapMetrics m = compare_maps(p, t);
   // N(flat) = 0, so GradMSE = mean |grad N(T)|^2: rows 2-3 each have derivative
   // [0,.5,.5,-.5,-.5,0,0,0] -> 1 per row; columns 2-3 the same -> 4 over 64 cells.
-  EXPECT_NEAR(m.grad_mse, 4.0 / 64.0, kTol);
+  EXPECT_NEAR(m.grad_mse_normalised, 4.0 / 64.0, kTol);
   // Con(flat) = 0 and Con(T) = 1.
-  EXPECT_NEAR(m.contrast_error, 1.0, kTol);
+  EXPECT_NEAR(m.contrast_error_mean_gap, 1.0, kTol);
   // H(flat) = 1 (tie rule), H(T) = log 4 / log 64 = 1/3.
-  EXPECT_NEAR(m.entropy_error, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(m.entropy_error_normalised, 2.0 / 3.0, 1e-12);
+  // In nats: H(flat) = ln 64, H(T) = ln 4: the error is ln(1/f) with f = 4/64 the hazard fraction.
+  EXPECT_NEAR(m.entropy_error, std::log(16.0), 1e-12);
+  // RMS contrast error: |0 - sqrt(f (1 - f))|.
+  EXPECT_NEAR(m.contrast_error, std::sqrt(1.0 / 16 * 15.0 / 16), kTol);
   // MSE: 4 cells at (1 - 0.3)^2 = 0.49 and 60 cells at 0.3^2 = 0.09 -> 7.36 / 64.
   EXPECT_NEAR(m.mse, 7.36 / 64.0, 1e-12);
   // RMS contrast of a flat map is 0; of the block sqrt(p (1 - p)) with p = 1/16.
@@ -76,7 +86,14 @@ TEST(MapMetrics, BorderCellsUseOneSidedDifferences) {
   Grid t(1, 3, Extents{0, 0, 3, 1}), p(1, 3, Extents{0, 0, 3, 1});
   t.v = {0, 1, 0};
   p.v = {1, 0, 0};
-  EXPECT_NEAR(gradient_mse(p, t), 1.75, 1e-6);
+  EXPECT_NEAR(gradient_mse_normalised(p, t), 1.75, 1e-6);
+  // Per metre with 1 m cells and no smoothing: the same 1.75; with 0.5 m cells every derivative
+  // doubles, so 4 x 1.75.
+  EXPECT_NEAR(gradient_mse(p, t, 0.0), 1.75, 1e-6);
+  Grid t2(1, 3, Extents{0, 0, 1.5, 0.5}), p2(1, 3, Extents{0, 0, 1.5, 0.5});
+  t2.v = t.v;
+  p2.v = p.v;
+  EXPECT_NEAR(gradient_mse(p2, t2, 0.0), 7.0, 1e-5);
 }
 
 TEST(MapMetrics, ScaleAndOffsetOfThePredictionDoNotMatter) {
@@ -100,7 +117,50 @@ TEST(MapMetrics, DiffuseMapHasHigherEntropyAndLowerContrast) {
   const MapMetrics m = compare_maps(blur, t);
   EXPECT_GT(m.entropy_pred, m.entropy_true);
   EXPECT_LT(m.contrast_pred, m.contrast_true);
-  EXPECT_GT(m.contrast_error, 0.1);
+  EXPECT_GT(m.contrast_error_mean_gap, 0.1);
+}
+
+// A disc of `radius` m (default 0.2, the hazards' size) at (cx, cy) on a 4 m x 4 m arena of n x n cells.
+Grid disc(int n, double cx, double cy, double radius = 0.2) {
+  Grid g(n, n, Extents{-2, -2, 2, 2}, 0.0);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) g.at(r, c) = std::hypot(g.x(c) - cx, g.y(r) - cy) <= radius ? 1.0 : 0.0;
+  return g;
+}
+
+TEST(MapMetrics, GaussianSmoothingKeepsMassAndConstants) {
+  Grid flat(16, 16, Extents{0, 0, 1.6, 1.6}, 0.7);
+  for (double v : gaussian_smoothed(flat, 0.1).v) EXPECT_NEAR(v, 0.7, 1e-12);
+  // Away from the borders the taps sum to 1: a centred disc keeps its mass.
+  const Grid d = disc(128, 0, 0), s = gaussian_smoothed(d, 0.1);
+  double a = 0, b = 0;
+  for (size_t k = 0; k < d.v.size(); ++k) { a += d.v[k]; b += s.v[k]; }
+  EXPECT_NEAR(b, a, 1e-9 * a);
+  EXPECT_LT(s.max(), 1.0);
+  EXPECT_GT(s.min(), -1e-15);
+  EXPECT_EQ(gaussian_smoothed(d, 0.0).v, d.v) << "sigma 0 = no smoothing";
+}
+
+TEST(MapMetrics, PaperScaleGradientMseConvergesAsTheGridIsRefined) {
+  // A flat prediction and a disc shifted by 0.1 m: the per-metre, smoothed Gradient MSE changes by
+  // less than 5 % from 128^2 to 256^2 cells, while the cell-unit form falls by about half.
+  for (const double shift : {-1.0, 0.1}) {
+    const auto score = [&](int n) {
+      const Grid t = disc(n, 0.3, -0.2);
+      const Grid p = shift < 0 ? Grid(n, n, t.box, 0.0) : disc(n, 0.3 + shift, -0.2);
+      return std::make_pair(gradient_mse(p, t), gradient_mse_normalised(p, t));
+    };
+    const auto [g128, c128] = score(128);
+    const auto [g256, c256] = score(256);
+    EXPECT_GT(g128, 0.01);
+    EXPECT_NEAR(g256 / g128, 1.0, 0.05) << "shift " << shift;
+    EXPECT_LT(c256 / c128, 0.7) << "the cell-unit form depends on the resolution";
+  }
+  // The flat score equals mean |grad S(T)|^2. Across a straight edge smoothed by sigma the squared
+  // gradient integrates to int phi_sigma(x)^2 dx = 1 / (2 sigma sqrt(pi)); a disc of radius 1 m
+  // (curvature small against sigma = 0.1 m) has 2 pi m of edge on 16 m^2: 2 pi / (0.2 sqrt(pi)) / 16 = 1.108.
+  const Grid t = disc(256, 0, 0, 1.0);
+  EXPECT_NEAR(gradient_mse(Grid(256, 256, t.box, 0.0), t), 2 * M_PI / (0.2 * std::sqrt(M_PI)) / 16, 0.03);
 }
 
 TEST(MapMetrics, ShapeMismatchIsAnError) {
