@@ -1,8 +1,6 @@
 #include "train/trainer.h"
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -16,8 +14,6 @@ namespace fs = std::filesystem;
 
 namespace usc {
 namespace {
-
-std::atomic<bool> g_stop{false};
 
 using Clock = std::chrono::steady_clock;
 double secs(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
@@ -43,26 +39,6 @@ nlohmann::json eval_json(const EvalSummary& s) {
 double get_num(const nlohmann::json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
 
 }  // namespace
-
-void request_stop() { g_stop.store(true, std::memory_order_relaxed); }
-bool stop_requested() { return g_stop.load(std::memory_order_relaxed); }
-void clear_stop_request() { g_stop.store(false, std::memory_order_relaxed); }
-
-namespace {
-extern "C" void on_stop_signal(int sig) {
-  if (g_stop.load(std::memory_order_relaxed) && sig == SIGINT) {
-    std::signal(SIGINT, SIG_DFL);
-    std::raise(SIGINT);
-    return;
-  }
-  g_stop.store(true, std::memory_order_relaxed);
-}
-}  // namespace
-
-void install_stop_signal_handlers() {
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-}
 
 Trainer::Trainer(TrainerOptions opts, std::unique_ptr<Env> env, std::unique_ptr<Env> test_env,
                  std::unique_ptr<Agent> agent)

@@ -27,15 +27,9 @@
 #include "train/progress_display.h"
 #include "train/run_config.h"
 #include "train/run_log.h"
+#include "train/stop_signal.h"  // run() ends early on a stop request
 
 namespace usc {
-
-// Requests a clean stop (SIGINT/SIGTERM handlers call this): the loop writes a checkpoint and ends.
-void request_stop();
-bool stop_requested();
-void clear_stop_request();
-// SIGINT and SIGTERM call request_stop(); a second SIGINT ends the process at once.
-void install_stop_signal_handlers();
 
 struct TimeSplit {
   double env = 0.0;           // env.step and env.reset of training episodes

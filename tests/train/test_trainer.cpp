@@ -9,6 +9,7 @@
 #include "tests/counting_new.h"   // counts heap allocations (the loop must make none after warm-up)
 #include "tests/train/fakes.h"
 #include "train/finite.h"
+#include "train/stop_signal.h"
 #include "train/trainer.h"
 
 namespace fs = std::filesystem;
