@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 
 #include "common/error.h"
 
@@ -33,15 +34,16 @@ void cell(std::FILE* f, double v) {
 
 }  // namespace
 
-const char* progress_csv_header() {
-  return "TotalEnvSteps,Episodes,Metrics/EpRet,Metrics/EpCost,Metrics/EpLen,Metrics/TestEpRet,Metrics/TestEpCost,"
-         "Metrics/TestEpLen,Metrics/TestEpRetStd,Metrics/TestEpCostStd,Train/Lambda,Time,Time/FPS";
+std::string progress_csv_header() {
+  std::string h;
+  for (const char* c : progress_csv::kColumns) h += (h.empty() ? "" : ",") + std::string(c);
+  return h;
 }
 
 RunLog::RunLog(const std::string& run_dir, int64_t progress_offset, int64_t metrics_offset) : dir_(run_dir) {
   progress_ = open_cut(run_dir + "/progress.csv", progress_offset);
   metrics_ = open_cut(run_dir + "/metrics.jsonl", metrics_offset);
-  if (std::ftell(progress_) == 0) std::fprintf(progress_, "%s\n", progress_csv_header());
+  if (std::ftell(progress_) == 0) std::fprintf(progress_, "%s\n", progress_csv_header().c_str());
 }
 
 RunLog::~RunLog() {
@@ -51,9 +53,10 @@ RunLog::~RunLog() {
 
 void RunLog::progress(const ProgressRow& r) {
   std::fprintf(progress_, "%lld,%lld", static_cast<long long>(r.total_env_steps), static_cast<long long>(r.episodes));
-  for (double v : {r.ep_ret, r.ep_cost, r.ep_len, r.test_ret, r.test_cost, r.test_len, r.test_ret_std,
-                   r.test_cost_std, r.lambda, r.time_s, r.fps})
-    cell(progress_, v);
+  const double cells[] = {r.ep_ret,       r.ep_cost,       r.ep_len, r.test_ret, r.test_cost, r.test_len,
+                          r.test_ret_std, r.test_cost_std, r.lambda, r.time_s,   r.fps};
+  static_assert(2 + std::size(cells) == progress_csv::kColumns.size(), "one cell per column");
+  for (double v : cells) cell(progress_, v);
   std::fputc('\n', progress_);
 }
 

@@ -6,12 +6,34 @@
 // back to the byte offsets stored in the checkpoint, so no row is duplicated.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <string>
 
 namespace usc {
 
+// progress.csv's column names, in file order; readers of the file (usc plot) use these names too.
+namespace progress_csv {
+inline constexpr const char* kTotalEnvSteps = "TotalEnvSteps";
+inline constexpr const char* kEpisodes = "Episodes";
+inline constexpr const char* kEpRet = "Metrics/EpRet";
+inline constexpr const char* kEpCost = "Metrics/EpCost";
+inline constexpr const char* kEpLen = "Metrics/EpLen";
+inline constexpr const char* kTestEpRet = "Metrics/TestEpRet";
+inline constexpr const char* kTestEpCost = "Metrics/TestEpCost";
+inline constexpr const char* kTestEpLen = "Metrics/TestEpLen";
+inline constexpr const char* kTestEpRetStd = "Metrics/TestEpRetStd";
+inline constexpr const char* kTestEpCostStd = "Metrics/TestEpCostStd";
+inline constexpr const char* kLambda = "Train/Lambda";
+inline constexpr const char* kTime = "Time";
+inline constexpr const char* kFps = "Time/FPS";
+inline constexpr std::array<const char*, 13> kColumns = {
+    kTotalEnvSteps, kEpisodes,     kEpRet,         kEpCost, kEpLen, kTestEpRet, kTestEpCost,
+    kTestEpLen,     kTestEpRetStd, kTestEpCostStd, kLambda, kTime,  kFps};
+}  // namespace progress_csv
+
+// One row of progress.csv, its fields in column order.
 struct ProgressRow {
   int64_t total_env_steps = 0;
   int64_t episodes = 0;
@@ -22,8 +44,8 @@ struct ProgressRow {
   double fps = 0.0;                                      // env steps per second over the interval
 };
 
-// The header of progress.csv (documented in docs/training.md).
-const char* progress_csv_header();
+// The header line of progress.csv: the column names joined by commas.
+std::string progress_csv_header();
 
 class RunLog {
  public:
