@@ -23,23 +23,17 @@
 #include "agents/agent.h"
 #include "testbed/core/env.h"
 #include "train/checkpoint_store.h"
+#include "train/divergence_guard.h"
 #include "train/evaluate.h"
+#include "train/log_interval.h"
 #include "train/progress_display.h"
 #include "train/run_config.h"
 #include "train/run_log.h"
 #include "train/stop_signal.h"  // run() ends early on a stop request
+#include "train/time_split.h"
+#include "train/trainer_state.h"
 
 namespace usc {
-
-struct TimeSplit {
-  double env = 0.0;           // env.step and env.reset of training episodes
-  double agent_act = 0.0;     // agent.act / random_action
-  double agent_update = 0.0;  // agent.store + agent.update
-  double loop = 0.0;          // everything else in the loop: conversions, checks, bookkeeping, logs
-  double eval = 0.0;          // test rounds
-  double checkpoint = 0.0;    // checkpoint writing
-  double total() const { return env + agent_act + agent_update + loop + eval + checkpoint; }
-};
 
 struct TrainerOptions {
   std::string run_dir;
@@ -74,19 +68,9 @@ class Trainer {
   int64_t episodes() const { return episodes_; }
   const TimeSplit& times() const { return times_; }
   // Share of the training time spent in the loop itself (not env, agent, test rounds, checkpoints), in %.
-  double loop_overhead_percent() const;
+  double loop_overhead_percent() const { return times_.loop_overhead_percent(); }
 
  private:
-  struct Interval {                 // sums over the current log interval
-    int64_t start_step = 0;
-    double start_time = 0.0;
-    int episodes = 0;
-    double ret = 0.0, cost = 0.0, len = 0.0;
-    std::array<double, 9> stat_sum{};
-    std::array<int64_t, 9> stat_n{};
-    int64_t updates = 0;
-  };
-
   void step_once();
   void start_episode();
   void end_episode(bool truncated);
@@ -100,8 +84,9 @@ class Trainer {
   std::string when_text() const;
   std::string when_text(int64_t step, int ep_step) const;
   double now_s() const;
-  nlohmann::json state_json() const;
-  void load_state(const nlohmann::json& j, const std::string& file);
+  // Checkpoints and resume (trainer_checkpoint.cpp).
+  TrainerState state() const;
+  void load_state(const TrainerState& s, const std::string& file);
   void replay_episode_prefix(uint64_t expected_hash, const std::string& file);
   uint64_t obs_hash() const;
 
@@ -110,6 +95,7 @@ class Trainer {
   const AgentConfig& ac_;
   std::unique_ptr<Env> env_, test_env_;
   std::unique_ptr<Agent> agent_;
+  DivergenceGuard guard_;
   CheckpointStore store_;
   std::unique_ptr<RunLog> log_;
   ProgressDisplay progress_;
@@ -117,18 +103,17 @@ class Trainer {
   uint64_t seed_;
   int ep_limit_ = 0;
 
-  // Loop state (all saved in checkpoints).
+  // Loop state (all saved in checkpoints, with guard_'s mask: TrainerState).
   int64_t steps_ = 0, episodes_ = 0, updates_ = 0, test_rounds_ = 0;
   bool in_episode_ = false;
   int ep_len_ = 0;
   double ep_ret_ = 0.0, ep_cost_ = 0.0;
-  Interval interval_;
-  std::array<EpisodeFigures, 10> recent_{};   // last 10 training episodes (ring)
+  LogInterval interval_;
+  std::array<EpisodeFigures, kRecentEpisodes> recent_{};  // last training episodes (ring)
   int64_t recent_n_ = 0;
   EpisodeFigures last_ep_{};
   EvalSummary last_test_{};
   bool has_test_ = false;
-  int applicable_ = -1;                       // bit mask of UpdateStats fields that apply (-1 = unknown)
   double time_offset_ = 0.0;                  // wall seconds of earlier processes of this run
   TimeSplit times_;
   int64_t last_row_step_ = -1, last_ckpt_step_ = -1, last_test_step_ = -1;
@@ -138,8 +123,6 @@ class Trainer {
   Eigen::VectorXf obs_, next_obs_, act_;
   Eigen::VectorXd act_d_;
   Eigen::MatrixXd actions_;                   // act_dim x ep_limit_: actions of the current episode
-  Eigen::MatrixXf probe_obs_, probe_act_;
-  Eigen::VectorXf probe_out_;
 
   std::chrono::steady_clock::time_point start_, t_prev_;
   double phase_extra_ = 0.0;                  // eval/checkpoint seconds inside the current step

@@ -9,6 +9,7 @@
 #include "tests/counting_new.h"   // counts heap allocations (the loop must make none after warm-up)
 #include "tests/train/fakes.h"
 #include "train/finite.h"
+#include "train/run_setup.h"
 #include "train/stop_signal.h"
 #include "train/trainer.h"
 
@@ -205,6 +206,27 @@ TEST(Trainer, ResumeEqualsUninterrupted) {
   for (const auto& l : lines_of(b + "/progress.csv")) EXPECT_TRUE(steps.insert(l.substr(0, l.find(','))).second) << l;
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// A run folder written by the build before the trainer state became a struct (tests/train/data/README.md),
+// killed after its step-60 checkpoint (mid-episode), resumed to 150: the parameters and the log rows
+// of the old build's uninterrupted run.
+TEST(Trainer, OldBuildCheckpointResumesExactly) {
+  const std::string dir = fresh_dir("old_build");
+  const std::string data = std::string(USC_SOURCE_DIR) + "/tests/train/data";
+  fs::copy(data + "/old_build_run", dir, fs::copy_options::recursive);
+  const nlohmann::json f = resume_run(dir, 150);
+  EXPECT_EQ(f["status"], "completed");
+  EXPECT_EQ(f["total_env_steps"], 150);
+  EXPECT_EQ(f["parameter_hash"], "ab9387a4dacf3895");
+  std::vector<std::string> rows;
+  for (const auto& l : lines_of(dir + "/progress.csv")) {  // without the wall-clock columns Time, Time/FPS
+    size_t cut = l.size();
+    for (int k = 0; k < 2; ++k) cut = l.rfind(',', cut - 1);
+    rows.push_back(l.substr(0, cut));
+  }
+  EXPECT_EQ(rows, lines_of(data + "/old_build_uninterrupted_150.csv"));
+  fs::remove_all(dir);
 }
 
 TEST(Trainer, DamagedCheckpointFallsBackToThePreviousOne) {
