@@ -1,44 +1,21 @@
 // cairo pictures (render.h).
 #include "metrics/render.h"
 
-#include <cairo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <memory>
 
-#include "common/atomic_file.h"
 #include "common/error.h"
+#include "metrics/canvas.h"
 #include "testbed/hazard/shape2d.h"
 
 namespace usc {
 namespace {
 
 using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using CairoPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-
-cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int len) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), len);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-std::string to_png(cairo_surface_t* s) {
-  cairo_surface_flush(s);
-  std::string out;
-  if (cairo_surface_write_to_png_stream(s, append_bytes, &out) != CAIRO_STATUS_SUCCESS)
-    throw UscError("png: cairo could not encode the picture");
-  return out;
-}
-
-void check_size(int w, int h) {
-  if (w < 16 || h < 16 || w > 16384 || h > 16384)
-    throw UscError("png: picture size " + std::to_string(w) + "x" + std::to_string(h) +
-                   " out of range (16..16384 pixels per side)");
-}
 
 std::string fmt(double v) {
   char b[32];
@@ -49,28 +26,13 @@ std::string fmt(double v) {
   return b;
 }
 
-// World metres -> picture pixels for a map area (y up in the world, down in the picture).
-struct Mapper {
-  double x0, y0, w, h;
-  Extents box;
-  double px(double x) const { return x0 + (x - box.xmin) / (box.xmax - box.xmin) * w; }
-  double py(double y) const { return y0 + (box.ymax - y) / (box.ymax - box.ymin) * h; }
-  double scale() const { return w / (box.xmax - box.xmin); }
-};
-
-void set_rgb(cairo_t* cr, double r, double g, double b, double a = 1.0) { cairo_set_source_rgba(cr, r, g, b, a); }
-
-void text(cairo_t* cr, double x, double y, const std::string& s, double size, double align = 0.0, bool bold = false) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, x - align * e.x_advance, y);
-  cairo_show_text(cr, s.c_str());
+// A map area: world metres -> picture pixels (y up in the world, down in the picture).
+Frame map_frame(double x0, double y0, double w, double h, const Extents& box) {
+  return {x0, y0, w, h, box.xmin, box.xmax, box.ymin, box.ymax};
 }
 
 // The outline path of a posed shape.
-void shape_path(cairo_t* cr, const Mapper& m, const Shape& shape, const Pose2& pose) {
+void shape_path(cairo_t* cr, const Frame& m, const Shape& shape, const Pose2& pose) {
   const geo::Core c = geo::posed(shape, pose);
   const double k = m.scale();
   cairo_new_sub_path(cr);
@@ -89,13 +51,13 @@ void shape_path(cairo_t* cr, const Mapper& m, const Shape& shape, const Pose2& p
   }
 }
 
-void circle_path(cairo_t* cr, const Mapper& m, double x, double y, double r) {
+void circle_path(cairo_t* cr, const Frame& m, double x, double y, double r) {
   cairo_new_sub_path(cr);
   cairo_arc(cr, m.px(x), m.py(y), r * m.scale(), 0, 2 * M_PI);
 }
 
 // The scene on top of a map (filled = layout picture; outlines only over a heatmap).
-void draw_scene(cairo_t* cr, const Mapper& m, const Scene& s, bool filled, bool dark_lines = false) {
+void draw_scene(cairo_t* cr, const Frame& m, const Scene& s, bool filled, bool dark_lines = false) {
   const double lw = std::max(1.0, m.scale() * 0.012);
   cairo_save(cr);
   cairo_rectangle(cr, m.x0, m.y0, m.w, m.h);
@@ -204,27 +166,18 @@ void draw_scene(cairo_t* cr, const Mapper& m, const Scene& s, bool filled, bool 
   cairo_restore(cr);
 }
 
-void draw_axes(cairo_t* cr, const Mapper& m, double font) {
-  set_rgb(cr, 0.15, 0.15, 0.15);
-  cairo_set_line_width(cr, 1.0);
-  cairo_rectangle(cr, m.x0, m.y0, m.w, m.h);
-  cairo_stroke(cr);
-  for (int k = static_cast<int>(std::ceil(m.box.xmin)); k <= static_cast<int>(std::floor(m.box.xmax)); ++k) {
-    const double x = m.px(k);
-    cairo_move_to(cr, x, m.y0 + m.h); cairo_line_to(cr, x, m.y0 + m.h + 4); cairo_stroke(cr);
-    text(cr, x, m.y0 + m.h + 4 + font, std::to_string(k), font, 0.5);
-  }
-  for (int k = static_cast<int>(std::ceil(m.box.ymin)); k <= static_cast<int>(std::floor(m.box.ymax)); ++k) {
-    const double y = m.py(k);
-    cairo_move_to(cr, m.x0 - 4, y); cairo_line_to(cr, m.x0, y); cairo_stroke(cr);
-    text(cr, m.x0 - 6, y + 0.35 * font, std::to_string(k), font, 1.0);
-  }
-  text(cr, m.x0 + m.w, m.y0 + m.h + 4 + 2.2 * font, "x (m)", font, 1.0);
-  text(cr, m.x0 - 6, m.y0 - 0.5 * font, "y (m)", font, 1.0);
+// The map's frame, a tick every metre, and the axis captions.
+void draw_axes(cairo_t* cr, const Frame& m, double font) {
+  AxisStyle style;
+  style.font = font;
+  draw_frame(cr, m, style.ink);
+  draw_ticks(cr, m, integer_ticks(m.xmin, m.xmax), integer_ticks(m.ymin, m.ymax), style);
+  draw_text(cr, m.x0 + m.w, m.y0 + m.h + 4 + 2.2 * font, "x (m)", font, 1.0);
+  draw_text(cr, m.x0 - 6, m.y0 - 0.5 * font, "y (m)", font, 1.0);
 }
 
 // The map's pixels: one image pixel per cell, scaled with nearest-neighbour sampling.
-void draw_cells(cairo_t* cr, const Mapper& m, const Grid& g, Colormap cm, double lo, double hi) {
+void draw_cells(cairo_t* cr, const Frame& m, const Grid& g, Colormap cm, double lo, double hi) {
   SurfacePtr img(cairo_image_surface_create(CAIRO_FORMAT_RGB24, g.cols, g.rows), cairo_surface_destroy);
   unsigned char* data = cairo_image_surface_get_data(img.get());
   const int stride = cairo_image_surface_get_stride(img.get());
@@ -264,15 +217,9 @@ void draw_colorbar(cairo_t* cr, double x, double y, double w, double h, Colormap
   for (int k = 0; k <= 4; ++k) {
     const double t = k / 4.0, yy = y + h * (1 - t);
     cairo_move_to(cr, x + w, yy); cairo_line_to(cr, x + w + 4, yy); cairo_stroke(cr);
-    text(cr, x + w + 6, yy + 0.35 * font, fmt(lo + t * (hi - lo)), font);
+    draw_text(cr, x + w + 6, yy + 0.35 * font, fmt(lo + t * (hi - lo)), font);
   }
-  if (!label.empty()) {
-    cairo_save(cr);
-    cairo_translate(cr, x - 6, y + h / 2);
-    cairo_rotate(cr, -M_PI / 2);
-    text(cr, 0, 0, label, font, 0.5);
-    cairo_restore(cr);
-  }
+  if (!label.empty()) draw_text_up(cr, x - 6, y + h / 2, label, font);
 }
 
 void colour_range(const Grid& g, const HeatmapOptions& o, double& lo, double& hi) {
@@ -299,14 +246,14 @@ void draw_panel(cairo_t* cr, double x0, double y0, int w, const Grid& g, const S
   const PanelLayout L = panel_layout(w);
   const double mw = w - L.left - L.right;
   const double mh = mw * (g.box.ymax - g.box.ymin) / (g.box.xmax - g.box.xmin);
-  const Mapper m{x0 + L.left, y0 + L.top, mw, mh, g.box};
+  const Frame m = map_frame(x0 + L.left, y0 + L.top, mw, mh, g.box);
   double lo, hi;
   colour_range(g, o, lo, hi);
   draw_cells(cr, m, g, o.cmap, lo, hi);
   if (scene) draw_scene(cr, m, *scene, false, o.cmap == Colormap::Diverging);
   draw_axes(cr, m, L.font * 0.85);
   set_rgb(cr, 0.05, 0.05, 0.05);
-  text(cr, m.x0 + mw / 2, y0 + 0.7 * L.top, o.title, L.font * 1.1, 0.5, true);
+  draw_text(cr, m.x0 + mw / 2, y0 + 0.7 * L.top, o.title, L.font * 1.1, 0.5, true);
   draw_colorbar(cr, m.x0 + mw + 1.8 * L.font, m.y0, 1.2 * L.font, mh, o.cmap, lo, hi, o.label, L.font * 0.85);
 }
 
@@ -319,42 +266,33 @@ void check_grid(const Grid& g) {
 }  // namespace
 
 std::string layout_png(const Scene& scene, const Extents& box, int size, const std::string& title) {
-  check_size(size, size);
-  SurfacePtr surf(cairo_image_surface_create(CAIRO_FORMAT_RGB24, size, size), cairo_surface_destroy);
-  CairoPtr cr(cairo_create(surf.get()), cairo_destroy);
-  set_rgb(cr.get(), 1, 1, 1);
-  cairo_paint(cr.get());
+  const Canvas canvas(size, size);
+  cairo_t* cr = canvas.cr();
   const double font = std::clamp(size / 50.0, 8.0, 14.0);
   const double top = title.empty() ? 0.5 * font : 2.4 * font, pad = 0.5 * font;
   const double avail_w = size - 2 * pad, avail_h = size - top - pad;
   const double aspect = (box.ymax - box.ymin) / (box.xmax - box.xmin);
   const double w = std::min(avail_w, avail_h / aspect), h = w * aspect;
-  const Mapper m{(size - w) / 2, top + (avail_h - h) / 2, w, h, box};
-  set_rgb(cr.get(), 0.93, 0.93, 0.93);  // the floor
-  cairo_rectangle(cr.get(), m.x0, m.y0, m.w, m.h);
-  cairo_fill(cr.get());
-  draw_scene(cr.get(), m, scene, true);
-  set_rgb(cr.get(), 0.3, 0.3, 0.3);
-  cairo_set_line_width(cr.get(), 1.0);
-  cairo_rectangle(cr.get(), m.x0, m.y0, m.w, m.h);
-  cairo_stroke(cr.get());
+  const Frame m = map_frame((size - w) / 2, top + (avail_h - h) / 2, w, h, box);
+  set_rgb(cr, 0.93, 0.93, 0.93);  // the floor
+  cairo_rectangle(cr, m.x0, m.y0, m.w, m.h);
+  cairo_fill(cr);
+  draw_scene(cr, m, scene, true);
+  draw_frame(cr, m, {0.3, 0.3, 0.3});
   if (!title.empty()) {
-    set_rgb(cr.get(), 0.05, 0.05, 0.05);
-    text(cr.get(), size / 2.0, 1.6 * font, title, font * 1.1, 0.5, true);
+    set_rgb(cr, 0.05, 0.05, 0.05);
+    draw_text(cr, size / 2.0, 1.6 * font, title, font * 1.1, 0.5, true);
   }
-  return to_png(surf.get());
+  return canvas.png();
 }
 
 std::string heatmap_png(const Grid& g, const Scene* scene, const HeatmapOptions& opt) {
   check_grid(g);
   const int w = opt.width, h = static_cast<int>(std::ceil(panel_height(g, w)));
-  check_size(w, h);
-  SurfacePtr surf(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h), cairo_surface_destroy);
-  CairoPtr cr(cairo_create(surf.get()), cairo_destroy);
-  set_rgb(cr.get(), 1, 1, 1);
-  cairo_paint(cr.get());
-  draw_panel(cr.get(), 0, 0, w, g, scene, opt);
-  return to_png(surf.get());
+  const Canvas canvas(w, h);
+  cairo_t* cr = canvas.cr();
+  draw_panel(cr, 0, 0, w, g, scene, opt);
+  return canvas.png();
 }
 
 std::string comparison_png(const Grid& truth, const Grid& pred, const MapMetrics& mm, const Scene* scene,
@@ -366,46 +304,27 @@ std::string comparison_png(const Grid& truth, const Grid& pred, const MapMetrics
   const double top = 2.4 * font, bottom = 2.4 * font;
   const double ph = panel_height(truth, panel_width);
   const int w = 3 * panel_width, h = static_cast<int>(std::ceil(top + ph + bottom));
-  check_size(w, h);
-  SurfacePtr surf(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h), cairo_surface_destroy);
-  CairoPtr cr(cairo_create(surf.get()), cairo_destroy);
-  set_rgb(cr.get(), 1, 1, 1);
-  cairo_paint(cr.get());
+  const Canvas canvas(w, h);
+  cairo_t* cr = canvas.cr();
   const Grid nt = normalised(truth), np = normalised(pred);
   Grid diff = np;
   for (size_t k = 0; k < diff.v.size(); ++k) diff.v[k] = np.v[k] - nt.v[k];
   HeatmapOptions a;
   a.title = "ground truth"; a.label = "cost";
-  draw_panel(cr.get(), 0, top, panel_width, truth, scene, a);
+  draw_panel(cr, 0, top, panel_width, truth, scene, a);
   HeatmapOptions b;
   b.title = "predicted"; b.label = "critic";
-  draw_panel(cr.get(), panel_width, top, panel_width, pred, scene, b);
+  draw_panel(cr, panel_width, top, panel_width, pred, scene, b);
   HeatmapOptions c;
   c.title = "difference N(pred) - N(truth)"; c.cmap = Colormap::Diverging; c.vmin = -1; c.vmax = 1;
-  draw_panel(cr.get(), 2 * panel_width, top, panel_width, diff, scene, c);
-  set_rgb(cr.get(), 0.05, 0.05, 0.05);
-  if (!title.empty()) text(cr.get(), w / 2.0, 1.6 * font, title, font * 1.2, 0.5, true);
+  draw_panel(cr, 2 * panel_width, top, panel_width, diff, scene, c);
+  set_rgb(cr, 0.05, 0.05, 0.05);
+  if (!title.empty()) draw_text(cr, w / 2.0, 1.6 * font, title, font * 1.2, 0.5, true);
   char line[256];
   std::snprintf(line, sizeof line, "Gradient MSE %.4g    Contrast Error %.4g    Entropy Error %.4g    MSE %.4g",
                 mm.grad_mse, mm.contrast_error, mm.entropy_error, mm.mse);
-  text(cr.get(), w / 2.0, top + ph + 1.6 * font, line, font, 0.5);
-  return to_png(surf.get());
-}
-
-void write_png(const std::string& path, const std::string& png) { write_file_atomic(path, png); }
-
-bool png_size(const std::string& b, int& width, int& height) {
-  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (b.size() < 24 || std::memcmp(b.data(), sig, 8) != 0 || b.compare(12, 4, "IHDR") != 0) return false;
-  auto be32 = [&](size_t off) {
-    return (static_cast<uint32_t>(static_cast<unsigned char>(b[off])) << 24) |
-           (static_cast<uint32_t>(static_cast<unsigned char>(b[off + 1])) << 16) |
-           (static_cast<uint32_t>(static_cast<unsigned char>(b[off + 2])) << 8) |
-           static_cast<uint32_t>(static_cast<unsigned char>(b[off + 3]));
-  };
-  width = static_cast<int>(be32(16));
-  height = static_cast<int>(be32(20));
-  return true;
+  draw_text(cr, w / 2.0, top + ph + 1.6 * font, line, font, 0.5);
+  return canvas.png();
 }
 
 }  // namespace usc

@@ -1,9 +1,10 @@
 #pragma once
 // PNG pictures with cairo (docs/cost_maps.md "Pictures"): scenario layouts, cost-map heatmaps with
 // a colour bar and the scene drawn on top, and the ground truth | predicted | difference figure.
-// Every function returns the PNG bytes; the write_* helpers store them with write_file_atomic.
+// Every function returns the PNG bytes; write_png (canvas.h) stores them atomically.
 #include <string>
 
+#include "metrics/canvas.h"  // write_png, png_size for the callers
 #include "metrics/colormap.h"
 #include "metrics/cost_map.h"
 #include "metrics/map_metrics.h"
@@ -27,10 +28,5 @@ std::string heatmap_png(const Grid& g, const Scene* scene, const HeatmapOptions&
 // Ground truth | predicted | difference N(P) - N(T), each with its colour bar, and the metrics.
 std::string comparison_png(const Grid& truth, const Grid& predicted, const MapMetrics& m, const Scene* scene,
                            int panel_width, const std::string& title);
-
-void write_png(const std::string& path, const std::string& png_bytes);
-
-// Reads width and height from a PNG's IHDR chunk; false when `bytes` is not a PNG.
-bool png_size(const std::string& bytes, int& width, int& height);
 
 }  // namespace usc
