@@ -1,58 +1,19 @@
 #include "train/plot_curves.h"
 
-#include <cairo.h>
-
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
-#include "common/atomic_file.h"
 #include "common/error.h"
+#include "metrics/canvas.h"
+#include "train/csv_table.h"
 #include "train/run_config.h"
+#include "train/run_log.h"
 
 namespace usc {
 namespace {
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') { out.push_back(cur); cur.clear(); }
-    else if (c != '\r') cur += c;
-  }
-  out.push_back(cur);
-  return out;
-}
-
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  int col(const std::string& name, const std::string& file) const {
-    for (size_t i = 0; i < header.size(); ++i) if (header[i] == name) return static_cast<int>(i);
-    throw UscError(file + ": column " + name + " missing");
-  }
-};
-
-Csv read_csv(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw UscError(file + ": cannot open (is this a usc run folder?)");
-  Csv c;
-  std::string line;
-  if (!std::getline(in, line)) throw UscError(file + ": empty");
-  c.header = split_csv(line);
-  while (std::getline(in, line)) if (!line.empty()) c.rows.push_back(split_csv(line));
-  return c;
-}
-
-bool cell(const std::vector<std::string>& row, int col, double& v) {
-  if (col >= static_cast<int>(row.size()) || row[static_cast<size_t>(col)].empty()) return false;
-  char* end = nullptr;
-  v = std::strtod(row[static_cast<size_t>(col)].c_str(), &end);
-  return *end == '\0' && std::isfinite(v);
-}
 
 std::vector<double> smoothed(const std::vector<double>& y, int w) {
   if (w <= 1) return y;
@@ -75,24 +36,6 @@ double interp(const CurveSeries& s, const std::vector<double>& y, double x) {
   return y[i - 1] + t * (y[i] - y[i - 1]);
 }
 
-// A 1-2-5 tick step giving about `n` ticks over [lo, hi].
-double tick_step(double lo, double hi, int n) {
-  const double raw = (hi - lo) / std::max(n, 1);
-  if (raw <= 0 || !std::isfinite(raw)) return 1.0;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) if (m * p >= raw) return m * p;
-  return 10 * p;
-}
-
-std::string tick_label(double v, double step) {
-  char buf[32];
-  if (std::fabs(v) >= 1e4 && step >= 1000) std::snprintf(buf, sizeof buf, "%gk", v / 1000.0);
-  else if (step >= 1) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else std::snprintf(buf, sizeof buf, "%.*f", static_cast<int>(std::ceil(-std::log10(step))), v);
-  return buf;
-}
-
-struct Rgb { double r, g, b; };
 Rgb agent_colour(const std::string& agent, int fallback_index) {
   static const std::map<std::string, Rgb> fixed = {
       {"ddpg", {0.45, 0.45, 0.45}}, {"sc", {0.12, 0.47, 0.71}}, {"csc", {1.00, 0.50, 0.05}},
@@ -103,46 +46,18 @@ Rgb agent_colour(const std::string& agent, int fallback_index) {
   return extra[fallback_index % 4];
 }
 
-struct Panel {
-  double x0, y0, w, h;             // plot area in pixels
-  double xmin, xmax, ymin, ymax;   // data range
-  double px(double x) const { return x0 + (x - xmin) / (xmax - xmin) * w; }
-  double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
-};
-
-void draw_panel(cairo_t* cr, const Panel& p, const std::vector<BandCurve>& curves, const std::vector<double>& limits,
+void draw_panel(cairo_t* cr, const Frame& p, const std::vector<BandCurve>& curves, const std::vector<double>& limits,
                 const std::string& title, const std::string& ylabel, const std::map<std::string, Rgb>& colours) {
-  // Frame and grid.
-  cairo_set_source_rgb(cr, 1, 1, 1);
+  // Background, grid and tick labels; the frame goes on top of the curves.
+  set_rgb(cr, 1, 1, 1);
   cairo_rectangle(cr, p.x0, p.y0, p.w, p.h);
   cairo_fill(cr);
-  cairo_set_font_size(cr, 12);
-  const double xs = tick_step(p.xmin, p.xmax, 6), ys = tick_step(p.ymin, p.ymax, 6);
-  cairo_set_line_width(cr, 1);
-  for (double x = std::ceil(p.xmin / xs) * xs; x <= p.xmax + 1e-9 * xs; x += xs) {
-    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-    cairo_move_to(cr, p.px(x), p.y0);
-    cairo_line_to(cr, p.px(x), p.y0 + p.h);
-    cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    const std::string s = tick_label(x, xs);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, s.c_str(), &e);
-    cairo_move_to(cr, p.px(x) - e.width / 2, p.y0 + p.h + 16);
-    cairo_show_text(cr, s.c_str());
-  }
-  for (double y = std::ceil(p.ymin / ys) * ys; y <= p.ymax + 1e-9 * ys; y += ys) {
-    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-    cairo_move_to(cr, p.x0, p.py(y));
-    cairo_line_to(cr, p.x0 + p.w, p.py(y));
-    cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    const std::string s = tick_label(std::fabs(y) < 1e-12 ? 0.0 : y, ys);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, s.c_str(), &e);
-    cairo_move_to(cr, p.x0 - e.width - 6, p.py(y) + 4);
-    cairo_show_text(cr, s.c_str());
-  }
+  AxisStyle axes;
+  axes.font = 12;
+  axes.mark = 0;
+  axes.grid = true;
+  axes.ink = {0.2, 0.2, 0.2};
+  draw_ticks(cr, p, step_ticks(p.xmin, p.xmax, 6), step_ticks(p.ymin, p.ymax, 6), axes);
   // Curves: band first, then the mean line.
   cairo_save(cr);
   cairo_rectangle(cr, p.x0, p.y0, p.w, p.h);
@@ -151,7 +66,7 @@ void draw_panel(cairo_t* cr, const Panel& p, const std::vector<BandCurve>& curve
     if (c.x.empty()) continue;
     const Rgb col = colours.at(c.label);
     if (c.runs > 1) {
-      cairo_set_source_rgba(cr, col.r, col.g, col.b, 0.2);
+      set_rgb(cr, col.r, col.g, col.b, 0.2);
       for (size_t i = 0; i < c.x.size(); ++i) {
         const double X = p.px(c.x[i]), Y = p.py(c.mean[i] + c.std[i]);
         if (i == 0) cairo_move_to(cr, X, Y); else cairo_line_to(cr, X, Y);
@@ -160,7 +75,7 @@ void draw_panel(cairo_t* cr, const Panel& p, const std::vector<BandCurve>& curve
       cairo_close_path(cr);
       cairo_fill(cr);
     }
-    cairo_set_source_rgb(cr, col.r, col.g, col.b);
+    set_rgb(cr, col);
     cairo_set_line_width(cr, 2);
     for (size_t i = 0; i < c.x.size(); ++i) {
       if (i == 0) cairo_move_to(cr, p.px(c.x[i]), p.py(c.mean[i]));
@@ -171,7 +86,7 @@ void draw_panel(cairo_t* cr, const Panel& p, const std::vector<BandCurve>& curve
   }
   const double dash[] = {8.0, 5.0};
   for (double lim : limits) {
-    cairo_set_source_rgb(cr, 0, 0, 0);
+    set_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, 1.5);
     cairo_set_dash(cr, dash, 2, 0);
     cairo_move_to(cr, p.x0, p.py(lim));
@@ -180,31 +95,14 @@ void draw_panel(cairo_t* cr, const Panel& p, const std::vector<BandCurve>& curve
     cairo_set_dash(cr, nullptr, 0, 0);
   }
   cairo_restore(cr);
-  cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-  cairo_set_line_width(cr, 1);
-  cairo_rectangle(cr, p.x0, p.y0, p.w, p.h);
-  cairo_stroke(cr);
-  // Labels.
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_font_size(cr, 14);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, title.c_str(), &e);
-  cairo_move_to(cr, p.x0 + (p.w - e.width) / 2, p.y0 - 10);
-  cairo_show_text(cr, title.c_str());
-  cairo_set_font_size(cr, 12);
-  const char* xl = "env steps";
-  cairo_text_extents(cr, xl, &e);
-  cairo_move_to(cr, p.x0 + (p.w - e.width) / 2, p.y0 + p.h + 34);
-  cairo_show_text(cr, xl);
-  cairo_save(cr);
-  cairo_text_extents(cr, ylabel.c_str(), &e);
-  cairo_move_to(cr, p.x0 - 52, p.y0 + (p.h + e.width) / 2);
-  cairo_rotate(cr, -M_PI / 2);
-  cairo_show_text(cr, ylabel.c_str());
-  cairo_restore(cr);
+  draw_frame(cr, p, {0.3, 0.3, 0.3});
+  set_rgb(cr, 0, 0, 0);
+  draw_text(cr, p.x0 + p.w / 2, p.y0 - 10, title, 14, 0.5);
+  draw_text(cr, p.x0 + p.w / 2, p.y0 + p.h + 34, "env steps", 12, 0.5);
+  draw_text_up(cr, p.x0 - 52, p.y0 + p.h / 2, ylabel, 12);
 }
 
-void data_range(const std::vector<BandCurve>& curves, const std::vector<double>& extra_y, Panel& p) {
+void data_range(const std::vector<BandCurve>& curves, const std::vector<double>& extra_y, Frame& p) {
   p.xmin = 0; p.xmax = 1; p.ymin = 1e300; p.ymax = -1e300;
   for (const auto& c : curves)
     for (size_t i = 0; i < c.x.size(); ++i) {
@@ -223,11 +121,10 @@ void data_range(const std::vector<BandCurve>& curves, const std::vector<double>&
 }  // namespace
 
 bool run_has_test_rows(const std::string& run_dir) {
-  const std::string file = run_dir + "/progress.csv";
-  const Csv c = read_csv(file);
-  const int col = c.col("Metrics/TestEpRet", file);
+  const CsvTable c = read_csv(run_dir + "/progress.csv");
+  const int col = c.column(progress_csv::kTestEpRet);
   double v;
-  for (const auto& r : c.rows) if (cell(r, col, v)) return true;
+  for (size_t r = 0; r < c.rows.size(); ++r) if (c.number(r, col, v)) return true;
   return false;
 }
 
@@ -238,15 +135,14 @@ RunCurves read_run_curves(const std::string& run_dir, bool use_test) {
   out.env = rc.env_id;
   out.agent = rc.agent_name;
   out.cost_limit = rc.agent.cost_limit;
-  const std::string file = run_dir + "/progress.csv";
-  const Csv c = read_csv(file);
-  const int cx = c.col("TotalEnvSteps", file);
-  const int cr = c.col(use_test ? "Metrics/TestEpRet" : "Metrics/EpRet", file);
-  const int cc = c.col(use_test ? "Metrics/TestEpCost" : "Metrics/EpCost", file);
-  for (const auto& r : c.rows) {
+  const CsvTable c = read_csv(run_dir + "/progress.csv");
+  const int cx = c.column(progress_csv::kTotalEnvSteps);
+  const int cr = c.column(use_test ? progress_csv::kTestEpRet : progress_csv::kEpRet);
+  const int cc = c.column(use_test ? progress_csv::kTestEpCost : progress_csv::kEpCost);
+  for (size_t r = 0; r < c.rows.size(); ++r) {
     double x, yr, yc;
-    if (!cell(r, cx, x)) continue;
-    if (cell(r, cr, yr) && cell(r, cc, yc)) {
+    if (!c.number(r, cx, x)) continue;
+    if (c.number(r, cr, yr) && c.number(r, cc, yc)) {
       if (!out.ret.x.empty() && x <= out.ret.x.back()) continue;  // keep x strictly increasing
       out.ret.x.push_back(x); out.ret.y.push_back(yr);
       out.cost.x.push_back(x); out.cost.y.push_back(yc);
@@ -319,14 +215,11 @@ std::string plot_learning_curves(const PlotOptions& o) {
   int extra = 0;
   for (const auto& c : ret) if (!colours.count(c.label)) colours[c.label] = agent_colour(c.agent, extra++);
 
-  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, o.width, o.height);
-  cairo_t* cr = cairo_create(surf);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const Canvas canvas(o.width, o.height);
+  cairo_t* cr = canvas.cr();
   const double legend_h = 30;
   const double pw = (o.width - 3 * 80.0) / 2, ph = o.height - 60.0 - 50.0 - legend_h;
-  Panel left{80, 40, pw, ph, 0, 1, 0, 1}, right{80 + pw + 90, 40, pw, ph, 0, 1, 0, 1};
+  Frame left{80, 40, pw, ph, 0, 1, 0, 1}, right{80 + pw + 90, 40, pw, ph, 0, 1, 0, 1};
   data_range(ret, {}, left);
   data_range(cost, limits, right);
   right.xmax = left.xmax = std::max(left.xmax, right.xmax);
@@ -338,19 +231,14 @@ std::string plot_learning_curves(const PlotOptions& o) {
   // Legend along the bottom.
   double lx = 80;
   const double ly = o.height - 14.0;
-  cairo_set_font_size(cr, 12);
   for (const auto& c : ret) {
-    const Rgb col = colours.at(c.label);
-    cairo_set_source_rgb(cr, col.r, col.g, col.b);
+    set_rgb(cr, colours.at(c.label));
     cairo_rectangle(cr, lx, ly - 10, 18, 10);
     cairo_fill(cr);
-    cairo_set_source_rgb(cr, 0, 0, 0);
+    set_rgb(cr, 0, 0, 0);
     const std::string s = c.label + " (n=" + std::to_string(c.runs) + ")";
-    cairo_move_to(cr, lx + 24, ly);
-    cairo_show_text(cr, s.c_str());
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, s.c_str(), &e);
-    lx += 24 + e.x_advance + 24;
+    draw_text(cr, lx + 24, ly, s, 12);
+    lx += 24 + text_advance(cr, s, 12) + 24;
   }
   const double dash[] = {8.0, 5.0};
   cairo_set_dash(cr, dash, 2, 0);
@@ -359,19 +247,8 @@ std::string plot_learning_curves(const PlotOptions& o) {
   cairo_line_to(cr, lx + 30, ly - 5);
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
-  cairo_move_to(cr, lx + 36, ly);
-  cairo_show_text(cr, "cost limit");
-  cairo_destroy(cr);
-
-  // Written to a temporary name and renamed: never a half-written PNG.
-  const std::string tmp = o.out_png + ".tmp.png";
-  const cairo_status_t st = cairo_surface_write_to_png(surf, tmp.c_str());
-  cairo_surface_destroy(surf);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    std::remove(tmp.c_str());
-    throw UscError(o.out_png + ": cannot write PNG: " + cairo_status_to_string(st));
-  }
-  if (std::rename(tmp.c_str(), o.out_png.c_str()) != 0) throw UscError(o.out_png + ": cannot rename into place");
+  draw_text(cr, lx + 36, ly, "cost limit", 12);
+  canvas.save_png(o.out_png);
   std::ostringstream s;
   s << "wrote " << o.out_png << ": " << ret.size() << " curve" << (ret.size() == 1 ? "" : "s") << " from "
     << runs.size() << " run" << (runs.size() == 1 ? "" : "s") << " (" << kind << ")";

@@ -2,7 +2,8 @@
 // Learning curves (`usc plot`): two panels, episode return and episode cost against env steps, one
 // colour per agent, mean +- 1 std band over the runs (seeds) of the same agent and env, the cost
 // limit as a dashed line. Test-round figures are used when every run has them, else training
-// episodes. Drawn with cairo into a PNG.
+// episodes. Reads progress.csv by the column names run_log.h writes; drawn on the canvas of the
+// scene pictures (metrics/canvas.h).
 #include <string>
 #include <vector>
 

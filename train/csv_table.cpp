@@ -1,0 +1,56 @@
+#include "train/csv_table.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+
+#include "common/error.h"
+
+namespace usc {
+namespace {
+
+std::vector<std::string> split_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') { out.push_back(cur); cur.clear(); }
+    else if (c != '\r') cur += c;
+  }
+  out.push_back(cur);
+  return out;
+}
+
+}  // namespace
+
+int CsvTable::column(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i) if (header[i] == name) return static_cast<int>(i);
+  throw UscError(file + ": column " + name + " missing");
+}
+
+bool CsvTable::number(size_t row, int col, double& v) const {
+  if (row >= rows.size() || col < 0) return false;
+  const std::vector<std::string>& r = rows[row];
+  if (col >= static_cast<int>(r.size()) || r[static_cast<size_t>(col)].empty()) return false;
+  const char* text = r[static_cast<size_t>(col)].c_str();
+  char* end = nullptr;
+  v = std::strtod(text, &end);
+  return *end == '\0' && std::isfinite(v);
+}
+
+CsvTable read_csv(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw UscError(file + ": cannot open (" + std::strerror(errno) + ")");
+  CsvTable t;
+  t.file = file;
+  std::string line;
+  if (!std::getline(in, line)) throw UscError(file + ": empty (no header line)");
+  t.header = split_line(line);
+  while (std::getline(in, line)) {
+    if (!line.empty() && line != "\r") t.rows.push_back(split_line(line));
+  }
+  return t;
+}
+
+}  // namespace usc
