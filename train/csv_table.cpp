@@ -11,13 +11,26 @@
 namespace usc {
 namespace {
 
-std::vector<std::string> split_line(const std::string& line) {
+std::vector<std::string> split_line(const std::string& line, const std::string& where) {
   std::vector<std::string> out;
   std::string cur;
-  for (char c : line) {
-    if (c == ',') { out.push_back(cur); cur.clear(); }
-    else if (c != '\r') cur += c;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') { cur += '"'; ++i; }
+      else if (c == '"') quoted = false;
+      else cur += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
   }
+  if (quoted) throw UscError(where + ": unterminated quoted cell");
   out.push_back(cur);
   return out;
 }
@@ -46,9 +59,13 @@ CsvTable read_csv(const std::string& file) {
   t.file = file;
   std::string line;
   if (!std::getline(in, line)) throw UscError(file + ": empty (no header line)");
-  t.header = split_line(line);
+  t.header = split_line(line, file + ":1");
+  int n = 1;
   while (std::getline(in, line)) {
-    if (!line.empty() && line != "\r") t.rows.push_back(split_line(line));
+    ++n;
+    if (line.empty() || line == "\r") continue;
+    t.rows.push_back(split_line(line, file + ":" + std::to_string(n)));
+    t.lines.push_back(n);
   }
   return t;
 }

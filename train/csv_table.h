@@ -1,7 +1,8 @@
 #pragma once
-// A small reader for the comma-separated files a run folder holds (progress.csv): a header line of
-// column names, then one row per line. No quoting: our cells never contain commas. Blank lines and
-// carriage returns are ignored.
+// A small reader for the comma-separated files the project writes (progress.csv, a sweep's
+// results.csv): a header line of column names, then one row per line. Cells may be quoted as RFC 4180
+// does ("a,b", "say ""hi"""; a scenario path in results.csv may hold a comma), within one line.
+// Blank lines and carriage returns are ignored.
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@ struct CsvTable {
   std::string file;                               // for error messages
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;                         // the file line of each row (1-based)
 
   // The index of column `name`; throws UscError "FILE: column NAME missing".
   int column(const std::string& name) const;

@@ -4,38 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "common/error.h"
+#include "train/csv_table.h"
 #include "train/paper_results.h"
 
 namespace usc {
 namespace {
-
-std::vector<std::string> split_csv_line(const std::string& line, const std::string& where) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') { cur += '"'; ++i; }
-      else if (c == '"') quoted = false;
-      else cur += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur += c;
-    }
-  }
-  if (quoted) throw UscError(where + ": unterminated quoted field");
-  out.push_back(cur);
-  return out;
-}
 
 std::string fmt(double v) {
   char buf[32];
@@ -269,22 +244,15 @@ std::string table2(const std::vector<CsvRow>& rows, const TableOptions& o, const
 }  // namespace
 
 std::vector<CsvRow> read_csv_rows(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UscError(path + ": cannot open");
-  std::string line;
-  if (!std::getline(in, line)) throw UscError(path + ":1: empty file (expected a header line)");
-  const auto header = split_csv_line(line, path + ":1");
+  const CsvTable t = read_csv(path);
   std::vector<CsvRow> rows;
-  int ln = 1;
-  while (std::getline(in, line)) {
-    ++ln;
-    if (line.empty() || line == "\r") continue;
-    const auto f = split_csv_line(line, path + ":" + std::to_string(ln));
-    if (f.size() != header.size())
-      throw UscError(path + ":" + std::to_string(ln) + ": " + std::to_string(f.size()) + " fields, the header has " +
-                     std::to_string(header.size()));
+  for (size_t k = 0; k < t.rows.size(); ++k) {
+    const auto& f = t.rows[k];
+    if (f.size() != t.header.size())
+      throw UscError(path + ":" + std::to_string(t.lines[k]) + ": " + std::to_string(f.size()) +
+                     " fields, the header has " + std::to_string(t.header.size()));
     CsvRow r;
-    for (size_t i = 0; i < f.size(); ++i) r[header[i]] = f[i];
+    for (size_t i = 0; i < f.size(); ++i) r[t.header[i]] = f[i];
     rows.push_back(std::move(r));
   }
   return rows;

@@ -11,7 +11,8 @@ namespace usc {
 
 using CsvRow = std::map<std::string, std::string>;
 
-// Reads a CSV file with a header line (RFC 4180 quoting). Throws UscError naming file:line.
+// Reads a CSV file with a header line into named rows (train/csv_table.h); a row with the wrong
+// number of cells is an error naming file:line.
 std::vector<CsvRow> read_csv_rows(const std::string& path);
 
 struct TableOptions {
