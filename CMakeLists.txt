@@ -75,8 +75,9 @@ usc_library(usc_agents    agents         DEPS usc_nn)
 usc_library(usc_metrics   metrics        DEPS usc_car PkgConfig::CAIRO)
 usc_library(usc_train     train          DEPS usc_testbed usc_agents usc_metrics)
 
-# The scenario files are found next to the sources by default; USC_SCENARIO_DIR overrides at run time.
-target_compile_definitions(usc_scenarios PUBLIC USC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The MuJoCo models are read from the source tree (testbed/mujoco/mujoco_model.cpp). Private to that
+# library, so no other object file depends on where the checkout lives (ccache shares them).
+target_compile_definitions(usc_mujoco PRIVATE USC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(usc ${cli_srcs})
