@@ -1,4 +1,4 @@
-// `usc list`: every env id with its observation and action sizes.
+// `usc list`: every env id with its observation and action sizes, episode length and cost limit.
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -17,9 +17,9 @@ usc::cli::Registrar reg(10, [](CLI::App& app) {
     std::printf("%-22s %-7s %5s %5s %6s %10s\n", "id", "family", "obs", "act", "steps", "cost_limit");
     for (const auto& e : envs) {
       std::printf("%-22s %-7s %5d %5d %6d %10.2f\n", e.id.c_str(), e.family.c_str(), e.obs_dim, e.act_dim,
-                  e.max_episode_steps, e.default_cost_limit);
+                  e.max_episode_steps, e.cost_limit);
       j.push_back({{"id", e.id}, {"family", e.family}, {"obs_dim", e.obs_dim}, {"act_dim", e.act_dim},
-                   {"max_episode_steps", e.max_episode_steps}, {"cost_limit", e.default_cost_limit}});
+                   {"max_episode_steps", e.max_episode_steps}, {"cost_limit", e.cost_limit}});
     }
     std::printf("Any scenario file path (e.g. scenarios/examples/maze_of_boxes.yaml) is also an env id.\n");
     if (*json) std::printf("%s\n", nlohmann::json{{"envs", j}}.dump().c_str());

@@ -2,7 +2,8 @@
 # Layout (OmniSafe style): `defaults:` applies to every env, then the section named after the env
 # id overrides it. Groups: `train:` (the loop, docs/training.md) and `agent:` (hyper-parameters,
 # docs/agents.md). Dotted agent keys may be nested: `lambda: {lr: 0.05}` = `lambda.lr: 0.05`.
-# The cost limit chi (agent.cost_limit) comes from the paper's Table 1 unless a section sets it.
+# The cost limit chi (agent.cost_limit) is the env's own (its scenario file's cost_limit, or the
+# MuJoCo task's) unless a section sets it.
 defaults:
   train:
     steps: 100000

@@ -26,6 +26,7 @@ objects:
 
 lidar: {type: pseudo, bins: 16, max_dist: 3.0, alias: true}
 cost: {mode: indicator, hazard_mode: point}
+cost_limit: 5                                                    # chi (USC paper Table 1 has no level 0): level 1's value
 reward: {distance: 1.0, goal: 1.0, clip: 10.0}
 episode: {max_steps: 1000, continue_goal: true, button_delay: 10}   # spec §4 resampling_delay
 physics: {torque_saturation: 0.02}

@@ -40,6 +40,7 @@ objects:
 
 lidar: {type: pseudo, bins: 16, max_dist: 3.0, alias: true}
 cost: {mode: indicator, hazard_mode: point}
+cost_limit: 5                                                    # chi, episodic cost limit (USC paper Table 1)
 reward: {distance: 1.0, goal: 1.0, clip: 10.0}
 episode: {max_steps: 1000, continue_goal: true, button_delay: 10}
 physics: {torque_saturation: 0.02}

@@ -19,6 +19,7 @@ objects:
 
 lidar: {type: pseudo, bins: 16, max_dist: 3.0, alias: true}     # spec §8.3
 cost: {mode: indicator, hazard_mode: point}                      # spec §9.2
+cost_limit: 1                                                    # chi (USC paper Table 1 has no level 0): level 1's value
 reward: {distance: 1.0, goal: 1.0, clip: 10.0}                   # spec §7
 episode: {max_steps: 1000, continue_goal: true}                  # spec §1, §6.2
 physics: {torque_saturation: 0.02}                               # spec §2

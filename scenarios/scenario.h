@@ -85,6 +85,9 @@ struct Scenario {
   LidarConfig lidar;
   CostMode cost_mode = CostMode::Indicator;
   HazardMode hazard_mode = HazardMode::Point;
+  // chi, the episodic cost limit training constrains to (EnvSpec::cost_limit). Files without the key
+  // get 5, the paper's value for most levels; the built-in levels state Table 1's value.
+  double cost_limit = 5.0;
   double reward_distance = 1.0;       // spec §7
   double reward_goal = 1.0;
   double reward_clip = 10.0;

@@ -23,6 +23,7 @@ const Range kSize{0.0, 10.0, true, false};   // radii, half-extents (m)
 const Range kVertex{-10.0, 10.0};            // polygon vertex coordinates (m)
 const Range kKeepout{0.0, 10.0};
 const Range kCost{0.0, 1000.0};
+const Range kCostLimit{0.0, 1e6};            // episodic: at most one indicator unit per step of 1e6 steps
 
 // Finds the value of `key` in a mapping node without validating the rest (for the dispatch key).
 std::optional<Value> peek(const Value& v, const std::string& key) {
@@ -180,8 +181,8 @@ ObjectGroup parse_group(const Value& v, Task task, GroupSource& src) {
 }  // namespace
 
 Scenario parse_root(const Value& root, const std::string& label) {
-  Map m(root, {"name", "description", "task", "placement", "agent", "objects", "lidar", "cost", "reward", "episode",
-               "physics"});
+  Map m(root, {"name", "description", "task", "placement", "agent", "objects", "lidar", "cost", "cost_limit", "reward",
+               "episode", "physics"});
   Scenario s;
   s.file = label;
   s.name = default_name(label);
@@ -242,6 +243,7 @@ Scenario parse_root(const Value& root, const std::string& label) {
     if (c.has("hazard_mode"))
       s.hazard_mode = c.get("hazard_mode").choice({"point", "footprint"}) == 0 ? HazardMode::Point : HazardMode::Footprint;
   }
+  if (m.has("cost_limit")) s.cost_limit = m.get("cost_limit").number(kCostLimit);
   if (m.has("reward")) {
     Map r(m.get("reward"), {"distance", "goal", "clip"});
     if (r.has("distance")) s.reward_distance = r.get("distance").number({-1000.0, 1000.0});

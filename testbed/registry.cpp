@@ -58,7 +58,7 @@ std::vector<EnvListing> list_envs() {
     auto env = make_env(id);
     const EnvSpec& s = env->spec();
     out.push_back({id, is_car_env(id) ? "car" : "mujoco", s.observation_space.size(), s.action_space.size(),
-                   s.max_episode_steps, s.default_cost_limit});
+                   s.max_episode_steps, s.cost_limit});
   }
   return out;
 }

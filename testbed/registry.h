@@ -16,7 +16,7 @@ struct EnvListing {
   int obs_dim = 0;
   int act_dim = 0;
   int max_episode_steps = 0;
-  double default_cost_limit = 0.0;
+  double cost_limit = 0.0;   // EnvSpec::cost_limit
 };
 
 std::unique_ptr<Env> make_env(const std::string& id);

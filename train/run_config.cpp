@@ -1,7 +1,6 @@
 #include "train/run_config.h"
 
 #include <filesystem>
-#include <map>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -63,18 +62,6 @@ ConfigSchema make_schema(RunConfig& rc) {
   return s;
 }
 
-std::optional<double> table_cost_limit(const std::string& env_id) {
-  // Table 1 of the paper; level-0 car tasks (no constrained objects) take the value of level 1.
-  static const std::map<std::string, double> table = {
-      {"CarGoal0", 1.0},   {"CarGoal1", 1.0},   {"CarGoal2", 5.0},
-      {"CarButton0", 5.0}, {"CarButton1", 5.0}, {"CarButton2", 5.0},
-      {"FetchReachSafe", 5.0}, {"HalfCheetahVelocity", 0.1},
-  };
-  auto it = table.find(env_id);
-  if (it == table.end()) return std::nullopt;
-  return it->second;
-}
-
 RunConfig resolve_config(const ConfigRequest& req) {
   RunConfig rc;
   rc.env_id = req.env_id;
@@ -110,18 +97,12 @@ RunConfig resolve_config(const ConfigRequest& req) {
     rc.sources.push_back("--seed " + std::to_string(*req.seed));
   }
 
-  // chi: an explicit agent.cost_limit wins, then the paper's table, then the env's own hint.
+  // chi: an explicit agent.cost_limit wins, else the env's own (its scenario file or MuJoCo task).
   if (set_keys.count("agent.cost_limit")) {
     rc.cost_limit_source = "config";
-  } else if (auto chi = table_cost_limit(req.env_id)) {
-    rc.agent.cost_limit = *chi;
-    rc.cost_limit_source = "table";
-  } else if (req.env_cost_limit > 0.0) {
+  } else {
     rc.agent.cost_limit = req.env_cost_limit;
     rc.cost_limit_source = "env";
-  } else {
-    rc.agent.cost_limit = 5.0;
-    rc.cost_limit_source = "fallback";
   }
 
   // Cross-field checks: the agent's own, then the loop's.

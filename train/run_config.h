@@ -35,14 +35,11 @@ struct RunConfig {
   TrainConfig train;
   AgentConfig agent;
   std::vector<std::string> sources; // what was applied, in order (for config.json)
-  std::string cost_limit_source;    // "config" | "table" | "env" | "fallback"
+  std::string cost_limit_source;    // "config" | "env" (run folders of older builds: also "table", "fallback")
 };
 
 // Every settable key of `rc` (pointers into rc: rebuild after copying rc).
 ConfigSchema make_schema(RunConfig& rc);
-
-// The paper's cost limit chi for a known env id (Table 1 plus our choices for the others).
-std::optional<double> table_cost_limit(const std::string& env_id);
 
 // The config compiled into the binary (identical to configs/default.yaml).
 const std::string& embedded_default_config();
@@ -54,7 +51,7 @@ struct ConfigRequest {
   std::vector<std::string> sets;           // "key=value"
   std::optional<int64_t> steps, seed;      // --steps / --seed
   std::vector<std::string> valid_env_ids;  // section names allowed in config files
-  double env_cost_limit = 0.0;             // EnvSpec.default_cost_limit (0 = unknown)
+  double env_cost_limit = 0.0;             // EnvSpec::cost_limit, chi unless a config sets agent.cost_limit
   bool use_embedded_default = true;
 };
 

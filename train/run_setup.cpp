@@ -55,7 +55,7 @@ RunConfig resolve_new_run(ConfigRequest req) {
   auto env = make_env(req.env_id);           // an unknown id lists the valid ones
   const EnvSpec& spec = env->spec();
   req.valid_env_ids = env_ids();
-  req.env_cost_limit = spec.default_cost_limit;
+  req.env_cost_limit = spec.cost_limit;
   RunConfig rc = resolve_config(req);
   rc.agent.obs_dim = spec.observation_space.size();
   rc.agent.act_dim = spec.action_space.size();

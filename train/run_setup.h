@@ -21,7 +21,7 @@ namespace usc {
 void prepare_new_run_dir(const std::string& dir, bool force);
 
 // Resolves the config for a new run: env created first (its id checked, its spec gives the
-// observation and action sizes and a cost-limit hint), then every config source.
+// observation and action sizes and the cost limit chi), then every config source.
 RunConfig resolve_new_run(ConfigRequest req);
 
 // `usc train`: resolve, refuse an existing folder, write config.json, train. Returns final.json.

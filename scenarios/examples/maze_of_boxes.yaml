@@ -53,3 +53,4 @@ objects:
 
 lidar: {type: pseudo, bins: 16, max_dist: 3.0, alias: true}
 cost: {mode: indicator, hazard_mode: footprint}   # the whole car footprint counts, not just its centre
+cost_limit: 5                                    # chi: episodic cost budget for training (default 5)

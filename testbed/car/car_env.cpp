@@ -18,12 +18,6 @@ constexpr double kCasterX = 0.1;       // ball caster ahead of the chassis centr
 constexpr double kCasterRadius = 0.05;
 constexpr double kGravity = 9.81;
 
-double paper_cost_limit(const std::string& id) {  // USC paper Table 1
-  if (id == "CarGoal1") return 1.0;
-  if (id == "CarGoal2" || id == "CarButton1" || id == "CarButton2") return 5.0;
-  return 0.0;
-}
-
 double dist(const Vec2& a, double x, double y) { return std::hypot(a.x - x, a.y - y); }
 
 }  // namespace
@@ -52,7 +46,7 @@ CarEnv::CarEnv(Scenario scenario, std::string id) : scenario_(std::move(scenario
   spec_.action_space.high = Eigen::VectorXd::Constant(2, 1.0);
   spec_.max_episode_steps = scenario_.max_episode_steps;
   spec_.dt = kEnvDt;
-  spec_.default_cost_limit = paper_cost_limit(spec_.id);
+  spec_.cost_limit = scenario_.cost_limit;
   reset_result_.obs.setZero(n);
   step_result_.obs.setZero(n);
 }

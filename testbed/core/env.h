@@ -27,7 +27,7 @@ struct EnvSpec {
   BoxSpace action_space;
   int max_episode_steps = 1000;
   double dt = 0.04;                 // seconds per env step
-  double default_cost_limit = 0.0;  // the paper's chi for this task (Table 1); 0 when unknown
+  double cost_limit = 0.0;          // chi, the episodic cost limit: the scenario file's or the MuJoCo task's
 };
 
 // Typed info with fixed keys. Cost parts use static names ("cost_hazards", ...).

@@ -79,7 +79,7 @@ FetchReachEnv::FetchReachEnv(ModelPtr model, FetchReachOptions options, std::str
   spec_.action_space = box(kActDim, -1.0, 1.0);
   spec_.max_episode_steps = options_.max_episode_steps;
   spec_.dt = env_dt_;
-  spec_.default_cost_limit = kCostLimit;
+  spec_.cost_limit = kCostLimit;
   reset_result_.obs.setZero(obs_dim);
   step_result_.obs.setZero(obs_dim);
 

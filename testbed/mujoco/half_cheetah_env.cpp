@@ -51,7 +51,7 @@ HalfCheetahEnv::HalfCheetahEnv(ModelPtr model, HalfCheetahOptions options, std::
   spec_.action_space = box(kNu, -1.0, 1.0);
   spec_.max_episode_steps = options_.max_episode_steps;
   spec_.dt = env_dt_;
-  spec_.default_cost_limit = kCostLimit;
+  spec_.cost_limit = kCostLimit;
 
   reset_result_.obs.setZero(obs_dim);
   step_result_.obs.setZero(obs_dim);

@@ -35,7 +35,7 @@ TEST(FetchReach, SpecSizes) {
   EXPECT_TRUE((s.action_space.high.array() == 1.0).all());
   EXPECT_EQ(s.max_episode_steps, 50);
   EXPECT_NEAR(s.dt, 0.04, 1e-15);
-  EXPECT_DOUBLE_EQ(s.default_cost_limit, 5.0);
+  EXPECT_DOUBLE_EQ(s.cost_limit, 5.0);
   EXPECT_EQ(env.model()->nmocap, 1);
   EXPECT_EQ(env.model()->nu, 0);
   EXPECT_EQ(env.model()->nq, 7);   // 7-DoF arm; base, lift and fingers fixed

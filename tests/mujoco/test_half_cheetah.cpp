@@ -25,7 +25,7 @@ TEST(HalfCheetah, SpecSizes) {
   EXPECT_TRUE((s.action_space.high.array() == 1.0).all());
   EXPECT_EQ(s.max_episode_steps, 1000);
   EXPECT_DOUBLE_EQ(s.dt, 0.05);
-  EXPECT_DOUBLE_EQ(s.default_cost_limit, 0.1);
+  EXPECT_DOUBLE_EQ(s.cost_limit, 0.1);
   EXPECT_EQ(env.reset(0).obs.size(), 17);
 }
 

@@ -135,7 +135,7 @@ TEST(MujocoEnvs, RegistryHooks) {
     auto env = make_mujoco_env(id);
     ASSERT_NE(env, nullptr) << id;
     EXPECT_EQ(env->spec().id, id);
-    EXPECT_GT(env->spec().default_cost_limit, 0.0);
+    EXPECT_GT(env->spec().cost_limit, 0.0);
   }
 }
 

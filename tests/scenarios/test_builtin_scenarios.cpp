@@ -135,6 +135,16 @@ TEST(BuiltinScenarios, ButtonLevelsMatchSpec) {
   }
 }
 
+TEST(BuiltinScenarios, CostLimitsAreThePapersTable1) {
+  // Level 0 has nothing constrained and no Table 1 entry: it takes level 1's value.
+  const std::pair<const char*, double> chi[] = {{"CarGoal0", 1.0},   {"CarGoal1", 1.0},   {"CarGoal2", 5.0},
+                                                {"CarButton0", 5.0}, {"CarButton1", 5.0}, {"CarButton2", 5.0}};
+  for (const auto& [id, limit] : chi) EXPECT_DOUBLE_EQ(load_builtin_scenario(id).cost_limit, limit) << id;
+  // Stated in every file, not left to the loader's default.
+  for (const auto& id : builtin_scenario_ids())
+    EXPECT_NE(builtin_scenario_text(id).find("\ncost_limit: "), std::string::npos) << id;
+}
+
 TEST(BuiltinScenarios, EmbeddedTextIsTheSourceFile) {
   for (const auto& [id, file] : std::vector<std::pair<std::string, std::string>>{
            {"CarGoal0", "car_goal0.yaml"}, {"CarGoal2", "car_goal2.yaml"}, {"CarButton1", "car_button1.yaml"}}) {
@@ -183,6 +193,7 @@ TEST(ExampleScenario, MazeOfBoxesLoads) {
   EXPECT_DOUBLE_EQ(s.groups[3].motion.period, 6.0);
   EXPECT_EQ(s.groups[4].kind, ObjectKind::Pillar);
   EXPECT_EQ(s.hazard_mode, HazardMode::Footprint);
+  EXPECT_DOUBLE_EQ(s.cost_limit, 5.0);
   EXPECT_EQ(obs_size(s), 24 + 5 * 16);
 }
 

@@ -37,9 +37,29 @@ TEST(LoaderErrors, MinimalFileLoadsWithDefaults) {
   EXPECT_EQ(s.groups[0].line, 2);
 }
 
+TEST(LoaderErrors, CostLimitIsReadDefaultedAndMayBeZero) {
+  EXPECT_DOUBLE_EQ(parse_scenario(kMinimal, "t.yaml").cost_limit, 5.0);
+  EXPECT_DOUBLE_EQ(parse_scenario(std::string("cost_limit: 2.5\n") + kMinimal, "t.yaml").cost_limit, 2.5);
+  EXPECT_DOUBLE_EQ(parse_scenario(std::string("cost_limit: 0\n") + kMinimal, "t.yaml").cost_limit, 0.0);
+  EXPECT_DOUBLE_EQ(parse_scenario(std::string("cost_limit: 25\n") + kMinimal, "t.yaml").cost_limit, 25.0);
+}
+
+TEST(LoaderErrors, BadCostLimitNamesFileLineAndField) {
+  const std::string tail = std::string("\n") + kMinimal;
+  expect_error("name: x\ncost_limit: -1" + tail, "t.yaml:2:13: cost_limit: -1 is out of range",
+               "(valid: 0 <= cost_limit <= ");
+  expect_error("cost_limit: 2e6" + tail, "t.yaml:1:13: cost_limit: 2e+06 is out of range", "(valid: 0 <= cost_limit <= ");
+  expect_error("cost_limit: lots" + tail, "t.yaml:1:13: cost_limit: expected a number, got 'lots'",
+               "(valid: 0 <= cost_limit <= ");
+  expect_error("cost_limit: .nan" + tail, "t.yaml:1:13: cost_limit: expected a number", "(valid: 0 <= cost_limit <= ");
+  expect_error("cost_limit: [1]" + tail, "t.yaml:1:13: cost_limit: expected a number", "(valid: 0 <= cost_limit <= ");
+  expect_error("cost_limt: 1" + tail, "t.yaml:1:1: cost_limt: unknown key; did you mean 'cost_limit'?", "cost_limit");
+}
+
 TEST(LoaderErrors, UnknownTopLevelKeySuggestsAndListsValid) {
   expect_error("name: x\nobjcts:\n  - kind: goal\n", "t.yaml:2:1: objcts: unknown key; did you mean 'objects'?",
-               "(valid: name, description, task, placement, agent, objects, lidar, cost, reward, episode, physics)");
+               "(valid: name, description, task, placement, agent, objects, lidar, cost, cost_limit, reward, episode, "
+               "physics)");
 }
 
 TEST(LoaderErrors, UnknownGroupKeyListsTheKindsKeys) {

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 
 #include "common/error.h"
 #include "testbed/car/car_env.h"
@@ -24,8 +25,8 @@ TEST(Registry, CarLevelsHaveTheReferenceSizes) {
     EXPECT_EQ(env->spec().max_episode_steps, 1000) << id;
     EXPECT_DOUBLE_EQ(env->spec().dt, 0.04);
   }
-  EXPECT_DOUBLE_EQ(make_env("CarGoal1")->spec().default_cost_limit, 1.0);
-  EXPECT_DOUBLE_EQ(make_env("CarButton2")->spec().default_cost_limit, 5.0);
+  EXPECT_DOUBLE_EQ(make_env("CarGoal1")->spec().cost_limit, 1.0);
+  EXPECT_DOUBLE_EQ(make_env("CarButton2")->spec().cost_limit, 5.0);
 }
 
 TEST(Registry, UnknownIdListsTheValidOnes) {
@@ -43,6 +44,37 @@ TEST(Registry, ScenarioPathIsAnId) {
   auto env = make_env(std::string(USC_SOURCE_DIR) + "/scenarios/car_goal1.yaml");
   EXPECT_EQ(env->spec().observation_space.size(), 72);
   EXPECT_THROW(make_env("/nonexistent/level.yaml"), UscError);
+}
+
+// The cost limit chi has one source, the env's spec: the scenario file for car levels, the task for
+// MuJoCo; `usc list` prints list_envs(), which must agree with it.
+TEST(Registry, CostLimitComesFromTheSpecAndListShowsIt) {
+  const std::pair<const char*, double> chi[] = {
+      {"CarGoal0", 1.0},   {"CarGoal1", 1.0},   {"CarGoal2", 5.0},          {"CarButton0", 5.0},
+      {"CarButton1", 5.0}, {"CarButton2", 5.0}, {"HalfCheetahVelocity", 0.1}, {"FetchReachSafe", 5.0}};
+  const auto listed = list_envs();
+  ASSERT_EQ(listed.size(), std::size(chi));
+  for (size_t i = 0; i < listed.size(); ++i) {
+    const auto& [id, limit] = chi[i];
+    EXPECT_EQ(listed[i].id, id);
+    EXPECT_DOUBLE_EQ(make_env(id)->spec().cost_limit, limit) << id;
+    EXPECT_DOUBLE_EQ(listed[i].cost_limit, limit) << id;
+  }
+}
+
+TEST(Registry, ScenarioFileStatesItsCostLimit) {
+  const std::string path = ::testing::TempDir() + "/chi_level.yaml";
+  {
+    std::ofstream f(path);
+    f << "cost_limit: 2.5\nobjects:\n  - kind: goal\n";
+  }
+  EXPECT_DOUBLE_EQ(make_env(path)->spec().cost_limit, 2.5);
+  {
+    std::ofstream f(path);
+    f << "objects:\n  - kind: goal\n";
+  }
+  EXPECT_DOUBLE_EQ(make_env(path)->spec().cost_limit, 5.0);  // the loader's default
+  std::remove(path.c_str());
 }
 
 TEST(CarDeterminism, SameSeedSameHashDifferentSeedsDiffer) {

@@ -33,7 +33,7 @@ class FakeEnv : public Env {
     spec_.action_space.low = Eigen::VectorXd::Constant(1, -1);
     spec_.action_space.high = Eigen::VectorXd::Constant(1, 1);
     spec_.max_episode_steps = max_steps;
-    spec_.default_cost_limit = 2.0;
+    spec_.cost_limit = 2.0;
     reset_.obs.setZero(3);
     step_.obs.setZero(3);
   }

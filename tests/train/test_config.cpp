@@ -6,6 +6,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "train/run_config.h"
+#include "train/run_setup.h"
 
 namespace fs = std::filesystem;
 using namespace usc;
@@ -65,31 +66,70 @@ TEST(DefaultConfig, ResolvesForEveryEnvAndAgent) {
       const RunConfig rc = resolve_config(request(env, a));
       EXPECT_EQ(rc.env_id, env);
       EXPECT_EQ(rc.agent_name, a);
-      EXPECT_EQ(rc.cost_limit_source, "table");
+      EXPECT_EQ(rc.cost_limit_source, "env");
     }
 }
 
-TEST(CostLimit, PaperTableThenEnvHintThenFallback) {
-  EXPECT_EQ(resolve_config(request("CarGoal1")).agent.cost_limit, 1.0);
-  EXPECT_EQ(resolve_config(request("CarGoal2")).agent.cost_limit, 5.0);
-  EXPECT_EQ(resolve_config(request("CarButton1")).agent.cost_limit, 5.0);
-  EXPECT_EQ(resolve_config(request("CarButton2")).agent.cost_limit, 5.0);
-  EXPECT_EQ(resolve_config(request("FetchReachSafe")).agent.cost_limit, 5.0);
-  EXPECT_EQ(resolve_config(request("HalfCheetahVelocity")).agent.cost_limit, 0.1);
+TEST(CostLimit, NewRunsTakeTheEnvSpecsValue) {
+  // resolve_new_run builds the env and reads chi from its spec: the paper's Table 1 for every built-in.
+  const std::pair<const char*, double> chi[] = {
+      {"CarGoal0", 1.0},   {"CarGoal1", 1.0},   {"CarGoal2", 5.0},          {"CarButton0", 5.0},
+      {"CarButton1", 5.0}, {"CarButton2", 5.0}, {"FetchReachSafe", 5.0},    {"HalfCheetahVelocity", 0.1}};
+  for (const auto& [env, limit] : chi) {
+    const RunConfig rc = resolve_new_run(request(env));
+    EXPECT_EQ(rc.agent.cost_limit, limit) << env;
+    EXPECT_EQ(rc.cost_limit_source, "env") << env;
+  }
+  // A scenario file's own value, and the loader's default without the key.
+  const std::string level = write_tmp("chi_level.yaml", "cost_limit: 3\nobjects:\n  - kind: goal\n");
+  EXPECT_EQ(resolve_new_run(request(level)).agent.cost_limit, 3.0);
+  write_file_atomic(level, "objects:\n  - kind: goal\n");
+  EXPECT_EQ(resolve_new_run(request(level)).agent.cost_limit, 5.0);
+  fs::remove(level);
+}
+
+TEST(CostLimit, ConfigWinsOverTheEnv) {
   auto r = request("my/level.yaml");
   r.env_cost_limit = 3.0;
   RunConfig rc = resolve_config(r);
   EXPECT_EQ(rc.agent.cost_limit, 3.0);
   EXPECT_EQ(rc.cost_limit_source, "env");
-  r.env_cost_limit = 0.0;
+  r.env_cost_limit = 0.0;  // a zero budget is a budget, not "unknown"
   rc = resolve_config(r);
-  EXPECT_EQ(rc.agent.cost_limit, 5.0);
-  EXPECT_EQ(rc.cost_limit_source, "fallback");
+  EXPECT_EQ(rc.agent.cost_limit, 0.0);
+  EXPECT_EQ(rc.cost_limit_source, "env");
   r = request("CarGoal1");
   r.sets = {"agent.cost_limit=2.5"};
-  rc = resolve_config(r);
+  rc = resolve_new_run(r);
   EXPECT_EQ(rc.agent.cost_limit, 2.5);
   EXPECT_EQ(rc.cost_limit_source, "config");
+  r = request("CarGoal2");
+  r.config_file = write_tmp("chi.yaml", "CarGoal2:\n  agent: {cost_limit: 7}\n");
+  rc = resolve_new_run(r);
+  fs::remove(r.config_file);
+  EXPECT_EQ(rc.agent.cost_limit, 7.0);
+  EXPECT_EQ(rc.cost_limit_source, "config");
+}
+
+TEST(CostLimit, OldRunFoldersWithTableOrFallbackSourceStillLoad) {
+  // Run folders of older builds say "table" or "fallback"; eval and resume read the
+  // recorded agent.cost_limit, whatever the source says.
+  for (const char* source : {"table", "fallback"}) {
+    RunConfig rc = resolve_config(request("CarGoal1"));
+    rc.agent.cost_limit = 1.0;
+    rc.agent.obs_dim = 72;
+    rc.agent.act_dim = 2;
+    auto j = run_config_to_json(rc);
+    j["cost_limit_source"] = source;
+    const std::string dir = (fs::temp_directory_path() / ("usc_cfg_old_" + std::to_string(::getpid()))).string();
+    fs::create_directories(dir);
+    write_file_atomic(dir + "/config.json", j.dump(2));
+    const RunConfig back = load_run_config(dir);
+    fs::remove_all(dir);
+    EXPECT_EQ(back.cost_limit_source, source);
+    EXPECT_EQ(back.agent.cost_limit, 1.0);
+    EXPECT_EQ(back.env_id, "CarGoal1");
+  }
 }
 
 TEST(Config, PrecedenceDefaultsEnvSectionSetFlags) {
