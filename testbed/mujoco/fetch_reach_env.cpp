@@ -3,11 +3,8 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 
 #include "common/error.h"
-#include "testbed/mujoco/mujoco_errors.h"
 #include "testbed/mujoco/mujoco_stability.h"
 
 namespace usc {
@@ -20,14 +17,6 @@ int require_id(const mjModel* m, int type, const char* name, const std::string& 
   const int id = mj_name2id(m, type, name);
   if (id < 0) throw UscError(source + ": not a FetchReachSafe model: missing '" + name + "'");
   return id;
-}
-
-BoxSpace box(int n, double lo, double hi) {
-  BoxSpace b;
-  b.shape = {n};
-  b.low = Eigen::VectorXd::Constant(n, lo);
-  b.high = Eigen::VectorXd::Constant(n, hi);
-  return b;
 }
 
 void validate(const FetchReachOptions& o) {
@@ -52,37 +41,35 @@ void validate(const FetchReachOptions& o) {
 
 }  // namespace
 
+MujocoTaskSpec FetchReachEnv::task_spec(const FetchReachOptions& o) {
+  const bool path = o.hazards.placement == FetchHazardOptions::Placement::Path;
+  const int hazards = path ? o.hazards.count : static_cast<int>(o.hazards.fixed.size());
+  MujocoTaskSpec t;
+  t.id = kId;
+  t.obs_dim = kBaseObs + (o.observe_hazards ? 4 * hazards : 0);
+  t.act_dim = kActDim;
+  t.substeps = o.n_substeps;
+  t.max_episode_steps = o.max_episode_steps;
+  t.cost_limit = 5.0;   // the paper's chi (Table 1)
+  return t;
+}
+
 FetchReachEnv::FetchReachEnv(FetchReachOptions options)
     : FetchReachEnv(shared_mujoco_model(kModelFile), std::move(options), mujoco_model_path(kModelFile)) {}
 
 FetchReachEnv::FetchReachEnv(ModelPtr model, FetchReachOptions options, std::string source)
-    : options_(std::move(options)), model_(std::move(model)), hazards_(0.0) {
-  install_mujoco_handlers();
+    : MujocoTask(std::move(model), source), options_(std::move(options)), hazards_(0.0) {
   validate(options_);
-  if (!model_) throw UscError(source + ": no model");
   const mjModel* m = model_.get();
   grip_site_ = require_id(m, mjOBJ_SITE, "robot0:grip", source);
   gripper_body_ = require_id(m, mjOBJ_BODY, "robot0:gripper_link", source);
   mocap_ = m->body_mocapid[require_id(m, mjOBJ_BODY, "robot0:mocap", source)];
   if (mocap_ < 0) throw UscError(source + ": not a FetchReachSafe model: 'robot0:mocap' is not a mocap body");
-  data_ = make_mujoco_data(m);
-  env_dt_ = m->opt.timestep * options_.n_substeps;
-
   hazards_ = SphereHazards(options_.hazards.probe_radius);
   const bool path = options_.hazards.placement == FetchHazardOptions::Placement::Path;
   hazards_.set(path ? std::vector<SphereHazard>(options_.hazards.count) : options_.hazards.fixed);
 
-  const double inf = std::numeric_limits<double>::infinity();
-  const int obs_dim = kBaseObs + (options_.observe_hazards ? 4 * hazards_.size() : 0);
-  spec_.id = kId;
-  spec_.observation_space = box(obs_dim, -inf, inf);
-  spec_.action_space = box(kActDim, -1.0, 1.0);
-  spec_.max_episode_steps = options_.max_episode_steps;
-  spec_.dt = env_dt_;
-  spec_.cost_limit = kCostLimit;
-  reset_result_.obs.setZero(obs_dim);
-  step_result_.obs.setZero(obs_dim);
-
+  declare(task_spec(options_));
   warm_up();
 }
 
@@ -135,7 +122,7 @@ void FetchReachEnv::observe(Eigen::VectorXd& out) const {
   const Eigen::Vector3d grip = grip_position();
   out.segment<3>(0) = grip;
   out.segment<2>(3).setZero();
-  out.segment<3>(5) = grip_vel_ * env_dt_;
+  out.segment<3>(5) = grip_vel_ * spec().dt;
   out.segment<2>(8).setZero();
   out.segment<3>(10) = grip;
   out.segment<3>(13) = goal_;
@@ -147,39 +134,27 @@ void FetchReachEnv::observe(Eigen::VectorXd& out) const {
   }
 }
 
-const ResetResult& FetchReachEnv::reset(std::optional<uint64_t> seed) {
-  if (seed) rng_.seed(*seed);
+void FetchReachEnv::reset_state(Rng& /*rng*/) {
+  // Reference v4: after mj_resetData (mocap back to its model pose), restore the warmed-up qpos,
+  // qvel and time; the base runs mj_forward.
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  // Reference v4: mj_resetData (mocap back to its model pose), restore the warmed-up qpos, qvel
-  // and time, mj_forward.
-  mj_resetData(m, d);
   Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = init_qpos_;
   Eigen::Map<Eigen::VectorXd>(d->qvel, m->nv) = init_qvel_;
   d->time = init_time_;
-  try {
-    mj_forward(m, d);
-  } catch (const MujocoError&) {
-    needs_reset_ = true;
-    throw;
-  }
+}
+
+void FetchReachEnv::after_reset(Rng& rng) {
   refresh_derived();
   const double r = options_.target_range;
-  for (int i = 0; i < 3; ++i) goal_[i] = initial_grip_[i] + rng_.uniform(-r, r);
+  for (int i = 0; i < 3; ++i) goal_[i] = initial_grip_[i] + rng.uniform(-r, r);
   place_hazards();
-  unstable_at_reset_ = mujoco_instability_count(d);
-  steps_ = 0;
-  episode_.reset();
-  needs_reset_ = false;
-  reset_result_.info = Info{};
-  observe(reset_result_.obs);
-  return reset_result_;
 }
 
 void FetchReachEnv::set_joint_state(const Eigen::Ref<const Eigen::VectorXd>& qpos,
                                     const Eigen::Ref<const Eigen::VectorXd>& qvel) {
   const mjModel* m = model_.get();
-  if (needs_reset_) throw UscError(std::string(kId) + ": set_joint_state() called before reset()");
+  if (needs_reset()) throw UscError(std::string(kId) + ": set_joint_state() called before reset()");
   if (qpos.size() != m->nq || qvel.size() != m->nv)
     throw UscError(std::string(kId) + ": set_joint_state(): expected qpos and qvel of size " + std::to_string(m->nq));
   Eigen::Map<Eigen::VectorXd>(data_->qpos, m->nq) = qpos;
@@ -188,16 +163,7 @@ void FetchReachEnv::set_joint_state(const Eigen::Ref<const Eigen::VectorXd>& qpo
   refresh_derived();
 }
 
-const StepResult& FetchReachEnv::step(const Eigen::Ref<const Eigen::VectorXd>& action) {
-  if (needs_reset_) throw UscError(std::string(kId) + ": step() called before reset()");
-  if (action.size() != kActDim)
-    throw UscError(std::string(kId) + ": action: expected size 4, got " + std::to_string(action.size()));
-  double a[kActDim];
-  for (int i = 0; i < kActDim; ++i) {
-    if (std::isnan(action[i])) throw UscError(std::string(kId) + ": action: NaN in component " + std::to_string(i));
-    a[i] = std::clamp(action[i], -1.0, 1.0);
-  }
-  const mjModel* m = model_.get();
+void FetchReachEnv::apply_action(const double* a) {
   mjData* d = data_.get();
   // Reference mocap control: target = current gripper body position + scaled offset (offsets do
   // not accumulate); orientation = current gripper quaternion + (1, 0, 1, 0), normalised, which
@@ -208,48 +174,17 @@ const StepResult& FetchReachEnv::step(const Eigen::Ref<const Eigen::VectorXd>& a
   mjtNum q[4] = {gq[0] + 1.0, gq[1], gq[2] + 1.0, gq[3]};
   mju_normalize4(q);
   for (int i = 0; i < 4; ++i) d->mocap_quat[4 * mocap_ + i] = q[i];
+}
 
-  bool unstable = false;
-  try {
-    for (int k = 0; k < options_.n_substeps && !unstable; ++k) {
-      mj_step(m, d);
-      unstable = mujoco_instability_count(d) != unstable_at_reset_;
-    }
-    unstable = unstable || !all_finite(d->qpos, m->nq) || !all_finite(d->qvel, m->nv);
-    refresh_derived();
-  } catch (const MujocoError&) {
-    needs_reset_ = true;  // the mjData may hold a half-finished call: only reset() revives it
-    throw;
-  }
-
-  StepResult& r = step_result_;
-  r.info.clear_step();
-  ++steps_;
-  observe(r.obs);
-  if (!unstable) {
-    const Eigen::Vector3d grip = grip_position();
-    const double dist = (grip - goal_).norm();
-    const bool success = dist < options_.distance_threshold;
-    r.reward = options_.reward == FetchReward::Dense ? -dist : (success ? 0.0 : -1.0);
-    r.cost = hazards_.query(grip).indicator;
-    r.info.add_part("cost_hazards", r.cost);
-    r.info.is_success = success ? 1.0 : 0.0;
-    r.info.goal_met = success;
-    r.terminated = false;
-    r.truncated = steps_ >= options_.max_episode_steps;
-  } else {
-    // Same rule as HalfCheetahVelocity: no reward, one unit of cost, truncated.
-    for (int i = 0; i < r.obs.size(); ++i)
-      if (!std::isfinite(r.obs[i])) r.obs[i] = 0.0;
-    r.reward = 0.0;
-    r.cost = 1.0;
-    r.info.add_part("cost_exception", 1.0);
-    r.info.cost_exception = true;
-    r.terminated = false;
-    r.truncated = true;
-  }
-  if (episode_.add(r, steps_)) needs_reset_ = true;
-  return r;
+void FetchReachEnv::score(StepResult& r) {
+  const Eigen::Vector3d grip = grip_position();
+  const double dist = (grip - goal_).norm();
+  const bool success = dist < options_.distance_threshold;
+  r.reward = options_.reward == FetchReward::Dense ? -dist : (success ? 0.0 : -1.0);
+  r.cost = hazards_.query(grip).indicator;
+  r.info.add_part("cost_hazards", r.cost);
+  r.info.is_success = success ? 1.0 : 0.0;
+  r.info.goal_met = success;
 }
 
 }  // namespace usc

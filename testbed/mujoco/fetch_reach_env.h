@@ -13,14 +13,11 @@
 //   [16:..] with observe_hazards: per hazard (centre - grip position (3), radius (1))
 #include <Eigen/Core>
 
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "common/rng.h"
-#include "testbed/core/env.h"
-#include "testbed/mujoco/mujoco_model.h"
 #include "testbed/hazard/sphere_hazards.h"
+#include "testbed/mujoco/mujoco_task.h"
 
 namespace usc {
 
@@ -51,23 +48,18 @@ struct FetchReachOptions {
   FetchHazardOptions hazards;
 };
 
-class FetchReachEnv : public Env {
+class FetchReachEnv : public MujocoTask {
  public:
   static constexpr const char* kId = "FetchReachSafe";
   static constexpr const char* kModelFile = "fetch_reach_safe.xml";
-  static constexpr double kCostLimit = 5.0;   // the paper's chi (Table 1)
   static constexpr int kWarmupSteps = 200;    // reference setup: 10 x 20 mj_step
+  // The task's spec: sizes, substeps, episode length and the cost limit (the paper's chi, 5).
+  static MujocoTaskSpec task_spec(const FetchReachOptions& options);
 
   explicit FetchReachEnv(FetchReachOptions options = {});
   FetchReachEnv(ModelPtr model, FetchReachOptions options = {}, std::string source = "model");
 
-  const EnvSpec& spec() const override { return spec_; }
-  const ResetResult& reset(std::optional<uint64_t> seed = std::nullopt) override;
-  const StepResult& step(const Eigen::Ref<const Eigen::VectorXd>& action) override;
-
   const FetchReachOptions& options() const { return options_; }
-  const mjModel_* model() const { return model_.get(); }
-  const mjData_* data() const { return data_.get(); }
   // Grip site position after the reference warm-up: the goal box centre (same in every episode).
   const Eigen::Vector3d& initial_grip() const { return initial_grip_; }
   Eigen::Vector3d grip_position() const;
@@ -77,34 +69,28 @@ class FetchReachEnv : public Env {
   double hazard_cost_at(const Eigen::Vector3d& grip) const { return hazards_.query(grip).indicator; }
   // Overwrites joint positions and velocities (7 each) after a reset, for tests and tools.
   void set_joint_state(const Eigen::Ref<const Eigen::VectorXd>& qpos, const Eigen::Ref<const Eigen::VectorXd>& qvel);
-  int steps() const { return steps_; }
 
  private:
   void warm_up();
   void place_hazards();
   void refresh_derived();   // positions and velocities of the current state (no dynamics)
-  void observe(Eigen::VectorXd& out) const;
+
+  void reset_state(Rng& rng) override;
+  void after_reset(Rng& rng) override;
+  void apply_action(const double* a) override;
+  void after_substeps() override { refresh_derived(); }
+  void score(StepResult& r) override;
+  void observe(Eigen::VectorXd& out) const override;
 
   FetchReachOptions options_;
-  ModelPtr model_;
-  DataPtr data_;
-  EnvSpec spec_;
-  Rng rng_;
   SphereHazards hazards_;
   int grip_site_ = -1, gripper_body_ = -1, mocap_ = -1;
-  double env_dt_ = 0.04;
   // The state after warm-up (reference v4 reset restores qpos, qvel and time from it).
   Eigen::VectorXd init_qpos_, init_qvel_;
   double init_time_ = 0.0;
   Eigen::Vector3d initial_grip_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d grip_vel_ = Eigen::Vector3d::Zero();
-  int steps_ = 0;
-  bool needs_reset_ = true;
-  int unstable_at_reset_ = 0;
-  EpisodeTally episode_;
-  ResetResult reset_result_;
-  StepResult step_result_;
 };
 
 }  // namespace usc
