@@ -11,7 +11,10 @@ namespace usc {
 
 namespace {
 constexpr char kMagic[] = "USC-AGENT-CHECKPOINT";
+// Version 2 adds the PID / per-epoch multiplier state; a plain-ascent agent still writes version 1,
+// byte for byte as before, and both load.
 constexpr int64_t kVersion = 1;
+constexpr int64_t kVersionExtendedLambda = 2;
 
 std::string list(const std::vector<int>& v) {
   std::string s;
@@ -44,7 +47,7 @@ void read_adam(BinReader& r, const char* name, Adam& a) {
 void ActorCriticAgent::save(const std::string& path, bool with_replay) const {
   BinWriter w;
   w.str(kMagic);
-  w.i64(kVersion);
+  w.i64(lagrange_.has_extended_state() ? kVersionExtendedLambda : kVersion);
   w.tag("shape");
   w.str(to_string(cfg_.algo));
   w.i64(cfg_.obs_dim);
@@ -66,6 +69,18 @@ void ActorCriticAgent::save(const std::string& path, bool with_replay) const {
   w.i64(lagrange_.count_);
   w.i64(lagrange_.pos_);
   w.doubles(lagrange_.ring_.data(), static_cast<int64_t>(lagrange_.ring_.size()));
+  if (lagrange_.has_extended_state()) {
+    w.tag("lambda_pid");
+    w.f64(lagrange_.integral_);
+    w.f64(lagrange_.p_avg_);
+    w.f64(lagrange_.d_avg_);
+    w.i64(lagrange_.d_count_);
+    w.i64(lagrange_.d_pos_);
+    w.doubles(lagrange_.d_ring_.data(), static_cast<int64_t>(lagrange_.d_ring_.size()));
+    w.i64(lagrange_.epoch_seen_);
+    w.f64(lagrange_.epoch_cost_);
+    w.i64(lagrange_.epoch_episodes_);
+  }
   w.tag("rng");
   const Rng::State rs = rng_.state();
   for (uint64_t v : rs.s) w.u64(v);
@@ -101,7 +116,13 @@ void ActorCriticAgent::load(const std::string& path) {
   const std::string data = read_file(path);
   BinReader r(data, path);
   if (r.str("magic") != kMagic) r.fail("magic", "not an agent checkpoint");
-  if (r.i64("version") != kVersion) r.fail("version", "unsupported checkpoint version");
+  const int64_t version = r.i64("version");
+  if (version != kVersion && version != kVersionExtendedLambda) r.fail("version", "unsupported checkpoint version");
+  if ((version == kVersionExtendedLambda) != lagrange_.has_extended_state())
+    r.fail("version", std::string("the checkpoint's multiplier state ") +
+                          (version == kVersionExtendedLambda ? "has" : "lacks") +
+                          " PID/epoch terms, the config's lambda.mode/lambda.epoch_steps " +
+                          (version == kVersionExtendedLambda ? "do not use them" : "need them"));
   r.tag("shape");
   auto expect = [&](const char* field, const std::string& file, const std::string& mine) {
     if (file != mine)
@@ -135,6 +156,23 @@ void ActorCriticAgent::load(const std::string& path) {
       next.lagrange_.pos_ >= window)
     r.fail("lambda", "corrupt multiplier state (lambda " + std::to_string(next.lagrange_.lambda_) + ", position " +
                          std::to_string(next.lagrange_.pos_) + " of window " + std::to_string(window) + ")");
+  if (version == kVersionExtendedLambda) {
+    r.tag("lambda_pid");
+    Lagrange& l = next.lagrange_;
+    l.integral_ = r.f64("lambda_pid");
+    l.p_avg_ = r.f64("lambda_pid");
+    l.d_avg_ = r.f64("lambda_pid");
+    l.d_count_ = static_cast<int>(r.i64("lambda_pid"));
+    l.d_pos_ = static_cast<int>(r.i64("lambda_pid"));
+    r.doubles(l.d_ring_.data(), static_cast<int64_t>(l.d_ring_.size()), "lambda.pid.d_delay");
+    l.epoch_seen_ = r.i64("lambda_pid");
+    l.epoch_cost_ = r.f64("lambda_pid");
+    l.epoch_episodes_ = static_cast<int>(r.i64("lambda_pid"));
+    const int dn = static_cast<int>(l.d_ring_.size());
+    if (!(l.integral_ >= 0.0) || l.d_count_ < 1 || l.d_count_ > dn || l.d_pos_ < 0 || l.d_pos_ >= dn ||
+        l.epoch_seen_ < 0 || l.epoch_episodes_ < 0)
+      r.fail("lambda_pid", "corrupt PID/epoch multiplier state");
+  }
   r.tag("rng");
   Rng::State rs;
   for (auto& v : rs.s) v = r.u64("rng");

@@ -1,26 +1,65 @@
 #pragma once
-// Lagrange multiplier by projected ascent on the episodic violation (reference A4/B2, correct sign):
-// at each episode end lambda <- clip(lambda + lr (Jbar_C - chi), 0, lambda_max), where Jbar_C is the
-// mean cost of the last `window` episodes.
+// The Lagrange multiplier of the constrained agents, from the episodic violation Jbar_C - chi.
+// Two update rules (agent.lambda.mode):
+//   ascent: projected gradient ascent (reference A4/B2, correct sign):
+//           lambda <- clip(lambda + lr (Jbar_C - chi), 0, lambda_max);
+//   pid:    the PID Lagrangian of Stooke, Achiam & Abbeel (2020), in OmniSafe's form: with
+//           delta = Jbar_C - chi, I <- max(0, I + ki delta), P an EMA of delta, D the rise of an EMA
+//           of Jbar_C over `d_delay` updates (only rises count),
+//           lambda = clip(kp P + I + kd max(0, D), 0, lambda_max).
+//           The integral alone is plain ascent; P reacts at once and damps the overshoot that makes
+//           plain ascent oscillate, D brakes on a rising cost before the violation builds up.
+// When the update runs (agent.lambda.epoch_steps): 0 = at every episode end, with Jbar_C the mean of
+// the last `window` episodes; N > 0 = once per N env steps, with Jbar_C the mean of the episodes that
+// ended in those N steps (no update when none did), as on-policy safe-RL libraries do per epoch.
+#include <cstdint>
+#include <string>
 #include <vector>
 
 namespace usc {
 
+struct LagrangeConfig {
+  std::string mode = "ascent";   // ascent | pid
+  double lambda0 = 0.0, lr = 0.01, lambda_max = 100.0, cost_limit = 25.0;
+  int window = 10;
+  int64_t epoch_steps = 0;
+  double kp = 0.0, ki = 0.01, kd = 0.0;   // pid gains (ki plays lr's part)
+  double p_ema = 0.95, d_ema = 0.95;      // EMA factors of the P and D inputs
+  int d_delay = 10;                       // updates between the D term's two cost samples
+};
+
 class Lagrange {
  public:
+  void init(const LagrangeConfig& c);
+  // Old signature: plain ascent at every episode end.
   void init(double lambda0, double lr, double lambda_max, double cost_limit, int window);
   void end_episode(double episode_cost);
+  // Called once per env step; in epoch mode it runs the update every epoch_steps steps.
+  void env_step();
   double lambda() const { return lambda_; }
-  double mean_cost() const;        // Jbar_C; 0 before the first episode
+  double mean_cost() const;        // Jbar_C of the last `window` episodes; 0 before the first episode
   int episodes() const { return count_; }
+  bool pid() const { return pid_; }
+  bool per_epoch() const { return cfg_.epoch_steps > 0; }
+  // True when the state has more than the plain per-episode ascent's (checkpoints store it then).
+  bool has_extended_state() const { return pid_ || per_epoch(); }
 
   // State for checkpoints.
   double lambda_ = 0.0;
   std::vector<double> ring_;
   int count_ = 0, pos_ = 0;
+  // PID and epoch state.
+  double integral_ = 0.0, p_avg_ = 0.0, d_avg_ = 0.0;
+  std::vector<double> d_ring_;       // the last d_delay values of d_avg_ (a ring)
+  int d_count_ = 0, d_pos_ = 0;      // values held, next slot
+  int64_t epoch_seen_ = 0;           // env steps in the current epoch
+  double epoch_cost_ = 0.0;          // sum of the costs of the episodes ended in it
+  int epoch_episodes_ = 0;
 
  private:
-  double lr_ = 0.0, max_ = 0.0, limit_ = 0.0;
+  void update(double jbar);
+  LagrangeConfig cfg_;
+  bool pid_ = false;
 };
 
 }  // namespace usc

@@ -17,14 +17,24 @@ uint64_t episode_seed(uint64_t master, uint64_t stream, uint64_t episode) {
 }
 
 Evaluator::Evaluator(int obs_dim, int act_dim, int max_episodes)
-    : obs_(obs_dim), act_(act_dim), act_d_(act_dim), figures_(static_cast<size_t>(std::max(max_episodes, 0))) {}
+    : obs_(obs_dim),
+      act_(act_dim),
+      act_d_(act_dim),
+      figures_(static_cast<size_t>(std::max(max_episodes, 0))),
+      details_(figures_.size()) {}
 
 EvalSummary Evaluator::run(Env& env, Agent& agent, uint64_t master_seed, uint64_t stream, int episodes,
                            int max_steps) {
-  if (static_cast<int>(figures_.size()) < episodes) figures_.resize(static_cast<size_t>(episodes));
+  if (static_cast<int>(figures_.size()) < episodes) {
+    figures_.resize(static_cast<size_t>(episodes));
+    details_.resize(figures_.size());
+  }
   const int limit = max_steps > 0 ? max_steps : env.spec().max_episode_steps;
   for (int j = 0; j < episodes; ++j) {
-    const ResetResult& r0 = env.reset(episode_seed(master_seed, stream, static_cast<uint64_t>(j)));
+    EpisodeDetail& d = details_[static_cast<size_t>(j)];
+    d = EpisodeDetail{};
+    d.seed = episode_seed(master_seed, stream, static_cast<uint64_t>(j));
+    const ResetResult& r0 = env.reset(d.seed);
     obs_ = r0.obs.cast<float>();
     if (!all_finite(obs_)) check_finite(obs_, "test-episode observation", "test episode " + std::to_string(j) + ", reset");
     EpisodeFigures f;
@@ -38,6 +48,13 @@ EvalSummary Evaluator::run(Env& env, Agent& agent, uint64_t master_seed, uint64_
       f.ret += r.reward;
       f.cost += r.cost;
       ++f.length;
+      d.goals += r.info.goal_met ? 1 : 0;
+      for (int k = 0; k < r.info.n_parts; ++k) {
+        int slot = 0;
+        while (slot < d.n_parts && d.part_names[slot] != r.info.part_names[k]) ++slot;
+        if (slot == d.n_parts && d.n_parts < Info::kMaxParts) d.part_names[d.n_parts++] = r.info.part_names[k];
+        if (slot < d.n_parts) d.part_sums[slot] += r.info.part_values[k];
+      }
       obs_ = r.obs.cast<float>();
       if (!all_finite(obs_) || !std::isfinite(r.reward) || !std::isfinite(r.cost)) {
         const std::string when = "test episode " + std::to_string(j) + ", step " + std::to_string(f.length);

@@ -4,6 +4,7 @@
 // episodes and a run's test curve does not depend on how training went on the training env.
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,6 +23,16 @@ struct EpisodeFigures {
   int length = 0;
 };
 
+// What `usc eval` writes per episode beside the figures (eval.csv): the episode's seed, goals
+// reached and the sum of each cost part the env reports (names are the env's static strings).
+struct EpisodeDetail {
+  uint64_t seed = 0;
+  int goals = 0;
+  int n_parts = 0;
+  std::array<const char*, Info::kMaxParts> part_names{};
+  std::array<double, Info::kMaxParts> part_sums{};
+};
+
 struct EvalSummary {
   int episodes = 0;
   double return_mean = 0.0, return_std = 0.0;   // std over episodes (population, ddof = 0)
@@ -38,12 +49,14 @@ class Evaluator {
   // the figures of each episode.
   EvalSummary run(Env& env, Agent& agent, uint64_t master_seed, uint64_t stream, int episodes, int max_steps);
   const std::vector<EpisodeFigures>& episodes() const { return figures_; }
+  const std::vector<EpisodeDetail>& details() const { return details_; }
   int64_t env_steps() const { return env_steps_; }
 
  private:
   Eigen::VectorXf obs_, act_;
   Eigen::VectorXd act_d_;
   std::vector<EpisodeFigures> figures_;
+  std::vector<EpisodeDetail> details_;
   int64_t env_steps_ = 0;
 };
 

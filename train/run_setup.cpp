@@ -6,6 +6,7 @@
 #include "agents/agent_config.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "train/eval_files.h"
 #include "testbed/registry.h"
 #include "train/checkpoint_store.h"
 #include "train/trainer.h"
@@ -16,7 +17,8 @@ namespace usc {
 namespace {
 
 // The entries a run folder consists of (what --force may remove).
-const char* kRunEntries[] = {"config.json", "progress.csv", "metrics.jsonl", "final.json", "agent.bin", "checkpoints"};
+const char* kRunEntries[] = {"config.json", "progress.csv", "metrics.jsonl", "final.json", "agent.bin", "checkpoints",
+                             "eval.csv", "eval.json"};
 
 std::vector<std::string> env_ids() {
   std::vector<std::string> ids;
@@ -123,6 +125,7 @@ EvalReport evaluate_run(const std::string& run_dir, int episodes, std::optional<
   rep.seed = static_cast<uint64_t>(seed ? *seed : rc.train.seed);
   Evaluator ev(rc.agent.obs_dim, rc.agent.act_dim, episodes);
   rep.summary = ev.run(*env, *agent, rep.seed, kEvalCommand, episodes, rc.train.max_episode_steps);
+  write_eval_files(run_dir, ev, rep.summary, rep.seed, rep.agent_file);
   return rep;
 }
 

@@ -1,0 +1,44 @@
+// Tests train/eval_files.{h,cpp}: eval.csv's rows and columns, eval.json's summary.
+#include <gtest/gtest.h>
+
+#include "train/eval_files.h"
+
+namespace usc {
+namespace {
+
+TEST(EvalFiles, OneRowPerEpisodeWithEveryCostPartSeen) {
+  static const char* const kHaz = "cost_hazards";
+  static const char* const kVase = "cost_vases";
+  std::vector<EpisodeFigures> f = {{1.5, 2.0, 10}, {-0.25, 0.0, 7}};
+  std::vector<EpisodeDetail> d(2);
+  d[0].seed = 11;
+  d[0].goals = 2;
+  d[0].n_parts = 1;
+  d[0].part_names[0] = kHaz;
+  d[0].part_sums[0] = 2.0;
+  d[1].seed = 12;
+  d[1].n_parts = 2;
+  d[1].part_names[0] = kVase;
+  d[1].part_sums[0] = 0.5;
+  d[1].part_names[1] = kHaz;
+  d[1].part_sums[1] = 0.0;
+  EXPECT_EQ(eval_csv_text(f, d, 2),
+            "episode,seed,return,cost,length,goals,cost_hazards,cost_vases\n"
+            "0,11,1.5,2,10,2,2,0\n"
+            "1,12,-0.25,0,7,0,0,0.5\n");
+  EXPECT_EQ(eval_csv_text(f, d, 1), "episode,seed,return,cost,length,goals,cost_hazards\n0,11,1.5,2,10,2,2\n")
+      << "only the episodes run";
+}
+
+TEST(EvalFiles, SummaryNamesItsStd) {
+  const EvalSummary s = summarize({{1.0, 0.0, 5}, {3.0, 2.0, 5}}, 2);
+  const nlohmann::json j = eval_summary_json(s, 7, "RUN/agent.bin");
+  EXPECT_EQ(j["return_mean"], 2.0);
+  EXPECT_EQ(j["return_std"], 1.0);  // population std of {1, 3}
+  EXPECT_EQ(j["cost_std"], 1.0);
+  EXPECT_EQ(j["seed"], 7);
+  EXPECT_EQ(j["episodes"], 2);
+}
+
+}  // namespace
+}  // namespace usc

@@ -1,0 +1,12 @@
+#pragma once
+// One colour per agent in every picture (learning curves, the reward-cost trade-off): the five
+// agents have fixed colours, anything else (a variant) takes the next of a few extra ones.
+#include <string>
+
+#include "metrics/colormap.h"
+
+namespace usc {
+
+Rgb agent_colour(const std::string& agent, int fallback_index);
+
+}  // namespace usc
