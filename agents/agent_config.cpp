@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace usc {
 
@@ -73,11 +74,6 @@ void check_range(const ConfigField& f, double v) {
   }
 }
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
-  return s;
-}
 }  // namespace
 
 std::vector<ConfigField> describe(AgentConfig& c) {

@@ -2,10 +2,10 @@
 #include "scenarios/placement.h"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace usc {
 namespace {
@@ -22,12 +22,6 @@ bool clear_of(double x, double y, double k, double ox, double oy, double ok) {
   return dx * dx + dy * dy >= r * r;
 }
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 std::string object_name(const Scenario& s, int idx, const Layout& l) {
   if (idx < 0) return "agent";
   const auto& o = l.objects[idx];
@@ -35,7 +29,7 @@ std::string object_name(const Scenario& s, int idx, const Layout& l) {
 }
 
 std::string extents_text(const Extents& e) {
-  return "[" + fmt(e.xmin) + ", " + fmt(e.ymin) + ", " + fmt(e.xmax) + ", " + fmt(e.ymax) + "]";
+  return "[" + join({format_number(e.xmin), format_number(e.ymin), format_number(e.xmax), format_number(e.ymax)}) + "]";
 }
 
 [[noreturn]] void fail(const Scenario& s, const Layout& l, int idx, const std::string& why) {
@@ -70,7 +64,7 @@ void sample_layout_into(const Scenario& s, Rng& rng, Layout& out, PlacementStats
   auto check_room = [&](int idx, double k) {
     if (e.xmin + k > e.xmax - k || e.ymin + k > e.ymax - k)
       fail(s, out, idx,
-           "cannot be placed: keepout " + fmt(k) + " leaves no room in placement extents " + extents_text(e) +
+           "cannot be placed: keepout " + format_number(k) + " leaves no room in placement extents " + extents_text(e) +
                "; reduce the keepout or enlarge placement.extents");
   };
   if (!agent_fixed) check_room(-1, s.agent_keepout);
@@ -126,8 +120,8 @@ void sample_layout_into(const Scenario& s, Rng& rng, Layout& out, PlacementStats
   fail(s, out, furthest,
        "cannot be placed: no position clear of the objects before it within " + std::to_string(kDrawsPerObject) +
            " draws, in any of " + std::to_string(kMaxLayouts) + " layouts (it is object " + std::to_string(position) +
-           " of " + std::to_string(total) + " in placement order; keepout " + fmt(k) + ", placement extents " +
-           extents_text(e) + "); reduce the counts or keepouts, or enlarge placement.extents");
+           " of " + std::to_string(total) + " in placement order; keepout " + format_number(k) +
+           ", placement extents " + extents_text(e) + "); reduce the counts or keepouts, or enlarge placement.extents");
 }
 
 Layout sample_layout(const Scenario& scenario, Rng& rng, PlacementStats* stats) {

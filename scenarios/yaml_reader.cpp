@@ -6,28 +6,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "common/error.h"
 #include "common/text.h"
 
 namespace usc::yaml {
-
-std::string join(const std::vector<std::string>& v, const char* sep) {
-  std::string out;
-  for (size_t i = 0; i < v.size(); ++i) {
-    if (i) out += sep;
-    out += v[i];
-  }
-  return out;
-}
-
-std::string fmt_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Input guard
@@ -128,17 +112,6 @@ void guard_events(const std::string& text, const std::string& file, long max_eve
   EventGuard guard(file, max_events);
   while (parser.HandleNextDocument(guard)) {
   }
-}
-
-std::string printable(const std::string& s) {
-  std::string out;
-  for (size_t i = 0; i < s.size() && i < 40; ++i) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c >= 0x20 && c < 0x7f) out += static_cast<char>(c);
-    else { char b[8]; std::snprintf(b, sizeof b, "\\x%02x", c); out += b; }
-  }
-  if (s.size() > 40) out += "...";
-  return out;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/text.h"
+
 namespace usc::yaml {
 
 // Rejects inputs the YAML parser should never see: more than max_bytes, or a nesting estimate
@@ -82,10 +84,8 @@ class Map {
   std::vector<std::pair<std::string, Value>> entries_;
 };
 
-// Key text safe for a message: printable ASCII, at most 40 characters.
-std::string printable(const std::string& s);
-
-std::string join(const std::vector<std::string>& v, const char* sep = ", ");
-std::string fmt_number(double v);
+// The shared message helpers of common/text.h, under the names the scenario loader calls them by.
+using usc::join;
+inline std::string fmt_number(double v) { return usc::format_number(v); }
 
 }  // namespace usc::yaml

@@ -15,29 +15,11 @@
 namespace usc {
 namespace {
 
-std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
-  std::string out;
-  for (size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
-  return out;
-}
-
-std::string num_text(double v) {
-  if (v == std::floor(v) && std::fabs(v) < 1e15) {
-    std::ostringstream s;
-    s << static_cast<long long>(v);
-    return s.str();
-  }
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 std::string range_text(const SchemaField& f) {
   const bool has_lo = f.lo > -1e299, has_hi = f.hi < 1e299;
-  if (has_lo && has_hi) return num_text(f.lo) + " to " + num_text(f.hi);
-  if (has_lo) return ">= " + num_text(f.lo);
-  if (has_hi) return "<= " + num_text(f.hi);
+  if (has_lo && has_hi) return format_number(f.lo) + " to " + format_number(f.hi);
+  if (has_lo) return ">= " + format_number(f.lo);
+  if (has_hi) return "<= " + format_number(f.hi);
   return "any number";
 }
 
@@ -295,8 +277,8 @@ std::string ConfigSchema::value_text(const SchemaField& f) {
   switch (f.kind) {
     case SchemaKind::Int: return std::to_string(*static_cast<int*>(f.ptr));
     case SchemaKind::Int64: return std::to_string(*static_cast<int64_t*>(f.ptr));
-    case SchemaKind::Float: return num_text(*static_cast<float*>(f.ptr));
-    case SchemaKind::Double: return num_text(*static_cast<double*>(f.ptr));
+    case SchemaKind::Float: return format_exact(*static_cast<float*>(f.ptr));
+    case SchemaKind::Double: return format_exact(*static_cast<double*>(f.ptr));
     case SchemaKind::Bool: return *static_cast<bool*>(f.ptr) ? "true" : "false";
     case SchemaKind::String: return *static_cast<std::string*>(f.ptr);
     case SchemaKind::IntList: {
