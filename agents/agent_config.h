@@ -1,12 +1,13 @@
 #pragma once
-// Every hyper-parameter of the five agents with its default, plus reflection so the training loop
-// can set any key from YAML or `--set key=value` with validation (describe / set_field / validate).
+// Every hyper-parameter of the five agents with its default, plus its settings table so the training
+// loop can set any key from YAML or `--set key=value` with validation (describe / set_field / validate).
 // Defaults and the reasons for them are written down in docs/agents.md.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "agents/agent.h"
+#include "common/settings.h"
 
 namespace usc {
 
@@ -88,21 +89,13 @@ struct AgentConfig {
   double usc_refine_lr = 1e-3;      // Adam rate of the refinement step (its own moments)
 };
 
-// One settable key. ptr points into the AgentConfig passed to describe().
-struct ConfigField {
-  enum class Type { Int, Double, Bool, String, IntList, AlgoName };
-  std::string name;
-  Type type;
-  void* ptr;
-  double min, max;                    // numeric range (Int, Double, each IntList item)
-  std::vector<std::string> choices;   // String / AlgoName
-  std::string help;
-};
-
-std::vector<ConfigField> describe(AgentConfig& config);
-// Sets `key` from its text form ("64,64" or "[64, 64]" for lists, true/false/1/0 for bools).
-// Throws UscError "<key>: <why>" (the caller prefixes file and line) on an unknown key or bad value.
+// Every key with its kind, range, choices and help (common/settings.h); pointers into `config`.
+std::vector<Setting> describe(AgentConfig& config);
+// Sets `key` from its text form: numbers and lists ("64,64" or "[64, 64]") as in a config file, booleans
+// true/false (common/scalars.h). Throws UscError "<key>: <problem>" (the caller prefixes file and line)
+// on an unknown key or a bad value.
 void set_field(AgentConfig& config, const std::string& key, const std::string& value);
+// The value's text, which set_field reads back to the same value.
 std::string get_field(AgentConfig& config, const std::string& key);
 // Cross-field checks (e.g. batch <= replay capacity). Throws UscError naming the field.
 void validate(const AgentConfig& config);

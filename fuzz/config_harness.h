@@ -2,7 +2,7 @@
 // One fuzz input for the training config parser (train/config_schema.h), as `usc train --config`
 // uses it: the YAML text is applied for env CarGoal1 on top of the schema of a RunConfig, then the
 // agent's cross-field validation runs. Each of the first 4 lines is also tried as a `--set`
-// assignment (ConfigSchema::parse_value). Rejections must be collected as located messages and
+// assignment (apply_set). Rejections must be collected as located messages and
 // thrown as one UscError line. Shared by fuzz_config.cpp and the regression test.
 #include <cstddef>
 #include <cstdint>

@@ -4,8 +4,6 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <sstream>
 
 #include "common/error.h"
@@ -115,20 +113,6 @@ void guard_events(const std::string& text, const std::string& file, long max_eve
 }
 
 // ---------------------------------------------------------------------------------------------
-// Range
-
-bool Range::contains(double v) const {
-  if (!std::isfinite(v)) return false;
-  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
-  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
-  return true;
-}
-
-std::string Range::text(const std::string& name) const {
-  return fmt_number(lo) + (lo_open ? " < " : " <= ") + name + (hi_open ? " < " : " <= ") + fmt_number(hi);
-}
-
-// ---------------------------------------------------------------------------------------------
 // Value
 
 namespace {
@@ -145,7 +129,8 @@ std::string last_segment(const std::string& path) {
   return br == std::string::npos || br == 0 ? s : s.substr(0, br);
 }
 
-bool quoted(const YAML::Node& n) { return n.Tag() == "!"; }
+// A quoted scalar is a string, never a number or a boolean ("0.4" stays text).
+bool is_quoted(const YAML::Node& n) { return n.Tag() == "!"; }
 
 // Long strings are never "close": skip the quadratic distance for them.
 size_t hint_distance(const std::string& a, const std::string& b) {
@@ -170,7 +155,7 @@ std::string Value::describe() const {
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Map: return "a mapping";
     case YAML::NodeType::Scalar: {
-      return "'" + printable(node_.Scalar()) + "'" + (quoted(node_) ? " (a quoted string)" : "");
+      return quote(node_.Scalar()) + (is_quoted(node_) ? " (a quoted string)" : "");
     }
     default: return "an undefined value";
   }
@@ -178,42 +163,32 @@ std::string Value::describe() const {
 
 double Value::number(const Range& r) const {
   const std::string name = last_segment(path_);
-  if (!node_.IsScalar() || quoted(node_)) fail("expected a number, got " + describe() + " (valid: " + r.text(name) + ")");
-  std::string s = node_.Scalar();
-  if (!s.empty() && s[0] == '+') s.erase(0, 1);
+  if (!node_.IsScalar() || is_quoted(node_)) fail(expected("a number", describe(), r.text(name)));
   double v = 0.0;
-  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v))
-    fail("expected a number, got " + describe() + " (valid: " + r.text(name) + ")");
-  if (!r.contains(v)) fail(fmt_number(v) + " is out of range (valid: " + r.text(name) + ")");
+  if (const std::string problem = read_number(node_.Scalar(), r, name, v); !problem.empty()) fail(problem);
   return v;
 }
 
 long long Value::integer(long long lo, long long hi) const {
   const std::string name = last_segment(path_);
-  const std::string valid = " (valid: " + std::to_string(lo) + " <= " + name + " <= " + std::to_string(hi) + ")";
-  if (!node_.IsScalar() || quoted(node_)) fail("expected an integer, got " + describe() + valid);
-  std::string s = node_.Scalar();
-  if (!s.empty() && s[0] == '+') s.erase(0, 1);
-  long long v = 0;
-  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || res.ec == std::errc::result_out_of_range) fail(describe() + " is out of range" + valid);
-  if (res.ec != std::errc() || res.ptr != s.data() + s.size()) fail("expected an integer, got " + describe() + valid);
-  if (v < lo || v > hi) fail(std::to_string(v) + " is out of range" + valid);
-  return v;
+  Range r;
+  r.lo = static_cast<double>(lo);
+  r.hi = static_cast<double>(hi);
+  if (!node_.IsScalar() || is_quoted(node_)) fail(expected("an integer", describe(), r.text(name)));
+  double v = 0.0;
+  if (const std::string problem = read_integer(node_.Scalar(), r, name, v); !problem.empty()) fail(problem);
+  return static_cast<long long>(v);
 }
 
 bool Value::boolean() const {
-  if (node_.IsScalar() && !quoted(node_)) {
-    const std::string& s = node_.Scalar();
-    if (s == "true" || s == "True" || s == "TRUE") return true;
-    if (s == "false" || s == "False" || s == "FALSE") return false;
-  }
-  fail("expected true or false, got " + describe() + " (valid: true, false)");
+  bool b = false;
+  if (!node_.IsScalar() || is_quoted(node_) || !read_bool(node_.Scalar(), b).empty())
+    fail(expected("true or false", describe(), "true, false"));
+  return b;
 }
 
 std::string Value::string(size_t max_len, bool allow_newlines) const {
-  if (!node_.IsScalar()) fail("expected a string, got " + describe());
+  if (!node_.IsScalar()) fail(expected("a string", describe()));
   const std::string& s = node_.Scalar();
   if (s.size() > max_len) fail("is " + std::to_string(s.size()) + " characters long (valid: at most " +
                                std::to_string(max_len) + ")");
@@ -224,13 +199,10 @@ std::string Value::string(size_t max_len, bool allow_newlines) const {
 }
 
 int Value::choice(const std::vector<std::string>& choices) const {
-  if (node_.IsScalar()) {
-    const std::string& s = node_.Scalar();
-    for (size_t i = 0; i < choices.size(); ++i)
-      if (s == choices[i]) return static_cast<int>(i);
-    fail(describe() + " is not valid (valid: " + join(choices) + ")");
-  }
-  fail("expected one of " + join(choices) + ", got " + describe() + " (valid: " + join(choices) + ")");
+  if (!node_.IsScalar()) fail(expected("one of " + join(choices), describe(), join(choices)));
+  int index = 0;
+  if (const std::string problem = read_choice(node_.Scalar(), choices, index); !problem.empty()) fail(problem);
+  return index;
 }
 
 std::vector<Value> Value::items(size_t min_n, size_t max_n) const {

@@ -1,6 +1,7 @@
 #pragma once
 // Typed, located access to a parsed YAML tree for the scenario loader. Every accessor either
-// returns a valid value or throws UscError "file:line:column: field.path: problem (valid: ...)".
+// returns a valid value or throws UscError "file:line:column: field.path: problem (valid: ...)";
+// numbers, integers, booleans, choices and the problems' wording follow common/scalars.h.
 // The reader never walks the tree on its own: it visits only what the schema asks for, so
 // anchors, aliases and cycles cannot make it loop.
 #include <yaml-cpp/yaml.h>
@@ -9,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/scalars.h"
 #include "common/text.h"
 
 namespace usc::yaml {
@@ -23,13 +25,8 @@ void guard_input(const std::string& text, const std::string& file, size_t max_by
 // some inputs (a stray ',' at block level); this pass stops it before YAML::Load runs.
 void guard_events(const std::string& text, const std::string& file, long max_events);
 
-// Numeric range: lo <= v <= hi, or lo < v when lo_open (hi likewise).
-struct Range {
-  double lo, hi;
-  bool lo_open = false, hi_open = false;
-  std::string text(const std::string& name) const;  // e.g. "0 < radius <= 10"
-  bool contains(double v) const;
-};
+// Numeric ranges and the scalar rules are those of every other input (common/scalars.h).
+using usc::Range;
 
 class Value {
  public:

@@ -3,134 +3,35 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <map>
-#include <sstream>
 
 #include "common/error.h"
+#include "common/scalars.h"
 #include "common/text.h"
 
 namespace usc {
 namespace {
 
-std::string range_text(const SchemaField& f) {
-  const bool has_lo = f.lo > -1e299, has_hi = f.hi < 1e299;
-  if (has_lo && has_hi) return format_number(f.lo) + " to " + format_number(f.hi);
-  if (has_lo) return ">= " + format_number(f.lo);
-  if (has_hi) return "<= " + format_number(f.hi);
-  return "any number";
-}
-
-std::string last_part(const std::string& key) {
+std::string without_group(const std::string& key) {
   const auto p = key.find('.');
   return p == std::string::npos ? key : key.substr(p + 1);
 }
 
-// Parses an integer from YAML scalar text; accepts an integral float literal such as 1e6.
-bool parse_integer(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (errno == 0 && *end == '\0') { out = static_cast<double>(v); return true; }
-  const double d = std::strtod(s.c_str(), &end);
-  if (*end != '\0' || !std::isfinite(d) || d != std::floor(d) || std::fabs(d) > 9.007199254740992e15) return false;
-  out = d;
-  return true;
-}
-
-bool parse_real(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  std::string l = s;
-  std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (l == ".nan" || l == ".inf" || l == "+.inf" || l == "-.inf") {  // YAML's spellings
-    out = l == ".nan" ? NAN : (l[0] == '-' ? -INFINITY : INFINITY);
-    return true;
-  }
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return *end == '\0';
-}
-
-bool parse_bool(const std::string& s, bool& out) {
-  std::string l = s;
-  std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (l == "true" || l == "yes" || l == "on") { out = true; return true; }
-  if (l == "false" || l == "no" || l == "off") { out = false; return true; }
-  return false;
-}
-
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
-
-// Checks (and when apply, stores) one YAML node for one field. Returns the problem or "".
-std::string parse_node(const SchemaField& f, const YAML::Node& n, bool apply) {
+// Checks (and when apply, stores) one YAML node for one key. Returns the problem or "".
+std::string parse_node(const Setting& f, const YAML::Node& n, bool apply) {
   if (!n.IsDefined() || n.IsNull()) return "missing value";
-  if (f.kind == SchemaKind::IntList) {
-    std::vector<int> vals;
-    auto one = [&](const YAML::Node& e) -> std::string {
-      if (!e.IsScalar()) return "expected a list of integers, e.g. [64, 64]";
-      double d;
-      if (!parse_integer(e.Scalar(), d)) return "expected an integer, got " + quoted(e.Scalar());
-      if (d < f.lo || d > f.hi) return "element " + e.Scalar() + " is out of range (valid: " + range_text(f) + ")";
-      vals.push_back(static_cast<int>(d));
-      return "";
-    };
-    if (n.IsSequence()) {
-      if (n.size() == 0) return "expected a non-empty list of integers, e.g. [64, 64]";
-      for (const auto& e : n) { auto p = one(e); if (!p.empty()) return p; }
-    } else if (n.IsScalar()) {
-      auto p = one(n);  // a single number means a one-element list
-      if (!p.empty()) return p;
-    } else {
-      return "expected a list of integers, e.g. [64, 64]";
+  if (f.kind == SettingKind::IntList && n.IsSequence()) {
+    std::vector<std::string> items;
+    for (const auto& e : n) {
+      if (!e.IsScalar()) return expected("a list of integers such as [64, 64]", "a nested " +
+                                         std::string(e.IsMap() ? "map" : "list"));
+      items.push_back(e.Scalar());
     }
-    if (apply) *static_cast<std::vector<int>*>(f.ptr) = vals;
-    return "";
+    return parse_setting_items(f, items, apply);
   }
-  if (!n.IsScalar()) return "expected a single value, got a " + std::string(n.IsMap() ? "map" : "list");
-  const std::string& s = n.Scalar();
-  switch (f.kind) {
-    case SchemaKind::Int:
-    case SchemaKind::Int64: {
-      double d;
-      if (!parse_integer(s, d)) return "expected an integer, got " + quoted(s) + " (valid: " + range_text(f) + ")";
-      if (d < f.lo || d > f.hi) return s + " is out of range (valid: " + range_text(f) + ")";
-      if (f.kind == SchemaKind::Int && std::fabs(d) > 2147483647.0) return s + " is too large for this key";
-      if (apply) {
-        if (f.kind == SchemaKind::Int) *static_cast<int*>(f.ptr) = static_cast<int>(d);
-        else *static_cast<int64_t*>(f.ptr) = static_cast<int64_t>(d);
-      }
-      return "";
-    }
-    case SchemaKind::Float:
-    case SchemaKind::Double: {
-      double d;
-      if (!parse_real(s, d)) return "expected a number, got " + quoted(s) + " (valid: " + range_text(f) + ")";
-      if (!std::isfinite(d)) return "must be finite, got " + s + " (valid: " + range_text(f) + ")";
-      if (d < f.lo || d > f.hi) return s + " is out of range (valid: " + range_text(f) + ")";
-      if (apply) {
-        if (f.kind == SchemaKind::Float) *static_cast<float*>(f.ptr) = static_cast<float>(d);
-        else *static_cast<double*>(f.ptr) = d;
-      }
-      return "";
-    }
-    case SchemaKind::Bool: {
-      bool b;
-      if (!parse_bool(s, b)) return "expected true or false, got " + quoted(s) + " (valid: true, false)";
-      if (apply) *static_cast<bool*>(f.ptr) = b;
-      return "";
-    }
-    case SchemaKind::String: {
-      if (!f.choices.empty() && std::find(f.choices.begin(), f.choices.end(), s) == f.choices.end())
-        return quoted(s) + " is not a valid choice (valid: " + join(f.choices) + ")";
-      if (apply) *static_cast<std::string*>(f.ptr) = s;
-      return "";
-    }
-    case SchemaKind::IntList: break;
-  }
-  return "";
+  const std::string got = n.IsMap() ? "a map" : "a list";
+  if (f.kind == SettingKind::IntList && !n.IsScalar()) return expected("a list of integers such as [64, 64]", got);
+  if (!n.IsScalar()) return expected("a single value", got);
+  return parse_setting(f, n.Scalar(), apply);
 }
 
 int line_of(const YAML::Mark& m) { return m.is_null() ? 0 : m.line + 1; }
@@ -150,7 +51,7 @@ void apply_map(const ConfigSchema& schema, const YAML::Node& map, const std::str
       errors.messages.push_back(located(filename, line_of(m), col_of(m), key, "duplicate key"));
       continue;
     }
-    const SchemaField* f = schema.find(key);
+    const Setting* f = schema.find(key);
     if (!f) {
       // A map may open a deeper level of a dotted name ("agent: {usc: {top_n: 8}}").
       bool deeper = false;
@@ -213,105 +114,27 @@ void ConfigErrors::throw_if_any() const {
   throw UscError(msg);
 }
 
-void ConfigSchema::add(SchemaField f) {
-  if (find(f.key)) throw UscError("config schema: duplicate key " + f.key);
-  if (f.key.find('.') == std::string::npos) throw UscError("config schema: key without group: " + f.key);
-  fields_.push_back(std::move(f));
-}
-
-const SchemaField* ConfigSchema::find(const std::string& key) const {
-  for (const auto& f : fields_) if (f.key == key) return &f;
-  return nullptr;
-}
-
-std::vector<std::string> ConfigSchema::keys_in(const std::string& group) const {
-  std::vector<std::string> out;
-  for (const auto& f : fields_)
-    if (group.empty() || f.key.rfind(group + ".", 0) == 0) out.push_back(f.key);
-  return out;
-}
-
-std::vector<std::string> ConfigSchema::groups() const {
-  std::vector<std::string> out;
-  for (const auto& f : fields_) {
-    const std::string g = f.key.substr(0, f.key.find('.'));
-    if (std::find(out.begin(), out.end(), g) == out.end()) out.push_back(g);
-  }
-  return out;
-}
-
-std::string ConfigSchema::reserved_problem(const std::string& key) const {
-  for (const auto& [k, why] : reserved_) if (k == key) return why;
-  return "";
-}
-
-std::string ConfigSchema::unknown_key_problem(const std::string& key) const {
-  if (auto r = reserved_problem(key); !r.empty()) return r;
-  const std::string g = key.substr(0, key.find('.'));
-  auto valid = keys_in(g);
-  if (valid.empty()) valid = keys_in("");
-  std::string best;
-  size_t best_d = 1000;
-  for (const auto& k : valid) {
-    const std::string a = last_part(k), b = last_part(key);
-    size_t d = std::min(edit_distance(k, key), edit_distance(a, b));
-    if (std::min(a.size(), b.size()) >= 3 && (a.rfind(b, 0) == 0 || b.rfind(a, 0) == 0)) d = std::min<size_t>(d, 1);
-    if (d < best_d) { best_d = d; best = k; }
-  }
-  std::string msg = "unknown key";
-  if (!best.empty() && best_d <= std::max<size_t>(2, last_part(key).size() / 3)) msg += " (did you mean " + best + "?)";
-  return msg + " (valid: " + join(valid) + ")";
-}
-
-std::string ConfigSchema::parse_value(const SchemaField& f, const std::string& yaml_text, bool apply) const {
+std::string parse_yaml_value(const Setting& f, const std::string& yaml_text, bool apply) {
   YAML::Node n;
   try {
     n = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    return "cannot parse value " + quoted(yaml_text) + ": " + e.msg;
+    return "cannot parse value " + quote(yaml_text) + ": " + e.msg;
   }
   return parse_node(f, n, apply);
 }
 
-std::string ConfigSchema::value_text(const SchemaField& f) {
-  switch (f.kind) {
-    case SchemaKind::Int: return std::to_string(*static_cast<int*>(f.ptr));
-    case SchemaKind::Int64: return std::to_string(*static_cast<int64_t*>(f.ptr));
-    case SchemaKind::Float: return format_exact(*static_cast<float*>(f.ptr));
-    case SchemaKind::Double: return format_exact(*static_cast<double*>(f.ptr));
-    case SchemaKind::Bool: return *static_cast<bool*>(f.ptr) ? "true" : "false";
-    case SchemaKind::String: return *static_cast<std::string*>(f.ptr);
-    case SchemaKind::IntList: {
-      std::string s = "[";
-      const auto& v = *static_cast<std::vector<int>*>(f.ptr);
-      for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
-      return s + "]";
-    }
-  }
-  return "";
-}
-
-nlohmann::json ConfigSchema::to_json() const {
+nlohmann::json config_to_json(const ConfigSchema& schema) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& f : fields_) {
+  for (const auto& f : schema.all()) {
     const auto dot = f.key.find('.');
-    const std::string g = f.key.substr(0, dot), name = f.key.substr(dot + 1);
-    nlohmann::json& slot = j[g][name];
-    switch (f.kind) {
-      case SchemaKind::Int: slot = *static_cast<int*>(f.ptr); break;
-      case SchemaKind::Int64: slot = *static_cast<int64_t*>(f.ptr); break;
-      case SchemaKind::Float: slot = static_cast<double>(*static_cast<float*>(f.ptr)); break;
-      case SchemaKind::Double: slot = *static_cast<double*>(f.ptr); break;
-      case SchemaKind::Bool: slot = *static_cast<bool*>(f.ptr); break;
-      case SchemaKind::String: slot = *static_cast<std::string*>(f.ptr); break;
-      case SchemaKind::IntList: slot = *static_cast<std::vector<int>*>(f.ptr); break;
-    }
+    j[f.key.substr(0, dot)][f.key.substr(dot + 1)] = setting_json(f);
   }
   return j;
 }
 
-void ConfigSchema::apply_json(const nlohmann::json& j, const std::string& file, ConfigErrors& errors,
-                              std::set<std::string>* explicitly_set) const {
+void apply_json_config(const ConfigSchema& schema, const nlohmann::json& j, const std::string& file,
+                       ConfigErrors& errors, std::set<std::string>* explicitly_set) {
   if (!j.is_object()) {
     errors.messages.push_back(located(file, 0, 0, "config", "expected an object of groups"));
     return;
@@ -323,9 +146,9 @@ void ConfigSchema::apply_json(const nlohmann::json& j, const std::string& file, 
     }
     for (auto k = g.value().begin(); k != g.value().end(); ++k) {
       const std::string key = g.key() + "." + k.key();
-      const SchemaField* f = find(key);
-      if (!f) { errors.messages.push_back(located(file, 0, 0, key, unknown_key_problem(key))); continue; }
-      const std::string problem = parse_value(*f, k.value().dump(), true);
+      const Setting* f = schema.find(key);
+      if (!f) { errors.messages.push_back(located(file, 0, 0, key, schema.unknown_key_problem(key))); continue; }
+      const std::string problem = parse_yaml_value(*f, k.value().dump(), true);
       if (!problem.empty()) errors.messages.push_back(located(file, 0, 0, key, problem));
       else if (explicitly_set) explicitly_set->insert(key);
     }
@@ -388,19 +211,18 @@ void apply_set(const ConfigSchema& schema, const std::string& assignment, Config
   const std::string value = assignment.substr(eq + 1);
   if (!schema.find(key) && key.find('.') == std::string::npos) {
     std::vector<std::string> matches;
-    for (const auto& f : schema.fields()) if (last_part(f.key) == key) matches.push_back(f.key);
+    for (const auto& f : schema.all()) if (without_group(f.key) == key) matches.push_back(f.key);
     if (matches.size() == 1) key = matches.front();
     else if (matches.size() > 1) {
       errors.messages.push_back(located(src, 0, 0, key, "ambiguous key (valid: " + join(matches) + ")"));
       return;
     }
   }
-  const SchemaField* f = schema.find(key);
+  const Setting* f = schema.find(key);
   if (!f) { errors.messages.push_back(located(src, 0, 0, key, schema.unknown_key_problem(key))); return; }
-  const std::string problem = schema.parse_value(*f, value, true);
+  const std::string problem = parse_yaml_value(*f, value, true);
   if (!problem.empty()) errors.messages.push_back(located(src, 0, 0, key, problem));
   else if (explicitly_set) explicitly_set->insert(key);
 }
-
 
 }  // namespace usc

@@ -10,27 +10,8 @@ namespace usc {
 namespace {
 
 // Agent fields the trainer sets itself; naming one in a config is a clear error, not "unknown".
-bool is_reserved(const std::string& agent_key) {
-  return agent_key == "algo" || agent_key == "obs_dim" || agent_key == "act_dim";
-}
-
-SchemaField from_agent_field(const ConfigField& f) {
-  SchemaField s;
-  s.key = "agent." + f.name;
-  s.ptr = f.ptr;
-  s.lo = f.min;
-  s.hi = f.max;
-  s.choices = f.choices;
-  s.help = f.help;
-  switch (f.type) {
-    case ConfigField::Type::Int: s.kind = SchemaKind::Int; break;
-    case ConfigField::Type::Double: s.kind = SchemaKind::Double; break;
-    case ConfigField::Type::Bool: s.kind = SchemaKind::Bool; break;
-    case ConfigField::Type::String: s.kind = SchemaKind::String; break;
-    case ConfigField::Type::IntList: s.kind = SchemaKind::IntList; break;
-    case ConfigField::Type::AlgoName: s.kind = SchemaKind::String; break;  // reserved, never added
-  }
-  return s;
+bool is_reserved(const std::string& key) {
+  return key == "agent.algo" || key == "agent.obs_dim" || key == "agent.act_dim";
 }
 
 }  // namespace
@@ -38,27 +19,21 @@ SchemaField from_agent_field(const ConfigField& f) {
 ConfigSchema make_schema(RunConfig& rc) {
   ConfigSchema s;
   TrainConfig& t = rc.train;
-  auto add = [&](const char* key, SchemaKind k, void* p, double lo, double hi, const char* help,
-                 std::vector<std::string> choices = {}) {
-    SchemaField f;
-    f.key = key; f.kind = k; f.ptr = p; f.lo = lo; f.hi = hi; f.help = help; f.choices = std::move(choices);
-    s.add(std::move(f));
-  };
-  add("train.steps", SchemaKind::Int64, &t.steps, 1, 1e12, "total env steps");
-  add("train.seed", SchemaKind::Int64, &t.seed, 0, 9007199254740992.0, "master seed");
-  add("train.max_episode_steps", SchemaKind::Int, &t.max_episode_steps, 0, 1e7, "episode step limit (0 = env's)");
-  add("train.eval_every", SchemaKind::Int64, &t.eval_every, 0, 1e12, "env steps between test rounds (0 = end only)");
-  add("train.eval_episodes", SchemaKind::Int, &t.eval_episodes, 0, 100000, "test episodes per round");
-  add("train.log_every", SchemaKind::Int64, &t.log_every, 1, 1e12, "env steps between log rows");
-  add("train.checkpoint_every", SchemaKind::Int64, &t.checkpoint_every, 0, 1e12,
-      "env steps between checkpoints (0 = end only)");
-  add("train.keep_checkpoints", SchemaKind::Int, &t.keep_checkpoints, 1, 1000, "newest checkpoints kept");
-  add("train.checkpoint_replay", SchemaKind::Bool, &t.checkpoint_replay, 0, 1, "store the replay buffer");
-  add("train.progress", SchemaKind::String, &t.progress, 0, 0, "terminal progress display",
-      {"auto", "bar", "lines", "none"});
-  for (const auto& f : describe(rc.agent)) {
-    if (is_reserved(f.name)) s.reserve("agent." + f.name, "set by --agent and the env, not by a config");
-    else s.add(from_agent_field(f));
+  s.add(setting("train.steps", &t.steps, 1, 1e12, "total env steps"));
+  s.add(setting("train.seed", &t.seed, 0, 9007199254740992.0, "master seed"));
+  s.add(setting("train.max_episode_steps", &t.max_episode_steps, 0, 1e7, "episode step limit (0 = env's)"));
+  s.add(setting("train.eval_every", &t.eval_every, 0, 1e12, "env steps between test rounds (0 = end only)"));
+  s.add(setting("train.eval_episodes", &t.eval_episodes, 0, 100000, "test episodes per round"));
+  s.add(setting("train.log_every", &t.log_every, 1, 1e12, "env steps between log rows"));
+  s.add(setting("train.checkpoint_every", &t.checkpoint_every, 0, 1e12,
+                "env steps between checkpoints (0 = end only)"));
+  s.add(setting("train.keep_checkpoints", &t.keep_checkpoints, 1, 1000, "newest checkpoints kept"));
+  s.add(setting("train.checkpoint_replay", &t.checkpoint_replay, "store the replay buffer"));
+  s.add(setting("train.progress", &t.progress, {"auto", "bar", "lines", "none"}, "terminal progress display"));
+  for (Setting f : describe(rc.agent)) {
+    f.key = "agent." + f.key;
+    if (is_reserved(f.key)) s.reserve(f.key, "set by --agent and the env, not by a config");
+    else s.add(std::move(f));
   }
   return s;
 }
@@ -145,7 +120,7 @@ nlohmann::json run_config_to_json(RunConfig rc) {
   j["act_dim"] = rc.agent.act_dim;
   j["sources"] = rc.sources;
   j["cost_limit_source"] = rc.cost_limit_source;
-  j["config"] = schema.to_json();
+  j["config"] = config_to_json(schema);
   return j;
 }
 
@@ -165,7 +140,7 @@ RunConfig run_config_from_json(const nlohmann::json& j, const std::string& file)
   ConfigSchema schema = make_schema(rc);
   ConfigErrors errors;
   if (!j.contains("config")) throw UscError(file + ": config: missing");
-  schema.apply_json(j.at("config"), file, errors);
+  apply_json_config(schema, j.at("config"), file, errors);
   errors.throw_if_any();
   return rc;
 }

@@ -1,5 +1,5 @@
-// Agent behaviour: DDPG learns a toy task, sc respects a cost limit, lambda's direction, determinism,
-// config reflection and the factory.
+// Agent behaviour: DDPG learns a toy task, sc respects a cost limit, lambda's direction, determinism
+// and the factory.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -181,59 +181,6 @@ TEST(Agents, OuNoiseIsCorrelatedAndResetsAtEpisodeStart) {
   EXPECT_GT(prod / sq, 0.9);   // lag-1 autocorrelation of a slow OU process
   n.reset();
   EXPECT_EQ(n.state()(0), 0.0f);
-}
-
-TEST(AgentConfig, ReflectionSetsValidatesAndNamesTheField) {
-  AgentConfig c;
-  set_field(c, "algo", "usc-nr");
-  EXPECT_EQ(c.algo, Algo::USC_NR);
-  set_field(c, "critic_hidden", "[256, 128]");
-  EXPECT_EQ(c.critic_hidden, (std::vector<int>{256, 128}));
-  set_field(c, "actor_hidden", "8,8,8");
-  EXPECT_EQ(c.actor_hidden.size(), 3u);
-  set_field(c, "usc.refine_n", "32");
-  EXPECT_EQ(c.usc_refine_n, 32);
-  set_field(c, "usc.log_mean_exp", "true");
-  EXPECT_TRUE(c.usc_log_mean_exp);
-  set_field(c, "noise.type", "ou");
-  EXPECT_EQ(get_field(c, "noise.type"), "ou");
-  EXPECT_EQ(get_field(c, "critic_hidden"), "256,128");
-  auto msg = [&](const std::string& k, const std::string& v) {
-    try {
-      set_field(c, k, v);
-    } catch (const UscError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(msg("gamma", "1.5").find("gamma"), std::string::npos);
-  EXPECT_NE(msg("batch", "2.5").find("not an integer"), std::string::npos);
-  EXPECT_NE(msg("lr_actor", "fast").find("not a number"), std::string::npos);
-  EXPECT_NE(msg("noise.type", "pink").find("gaussian"), std::string::npos);
-  EXPECT_NE(msg("no_such_key", "1").find("unknown"), std::string::npos);
-  EXPECT_NE(msg("algo", "ppo").find("algo"), std::string::npos);
-  EXPECT_NE(msg("critic_hidden", "64,0").find("critic_hidden"), std::string::npos);
-  // Every described key round-trips through get/set.
-  AgentConfig d;
-  for (auto& f : describe(d)) {
-    const std::string v = get_field(d, f.name);
-    EXPECT_NO_THROW(set_field(d, f.name, v)) << f.name;
-    EXPECT_FALSE(f.help.empty()) << f.name;
-  }
-  EXPECT_NO_THROW(validate(AgentConfig{}));
-  AgentConfig bad;
-  bad.batch = 512;
-  bad.replay_capacity = 100;
-  EXPECT_THROW(validate(bad), UscError);
-  bad = AgentConfig{};
-  bad.usc_penalty_sign = 0.5;
-  EXPECT_THROW(validate(bad), UscError);
-  EXPECT_THROW(make_agent(bad, 1), UscError);
-}
-
-TEST(AgentConfig, AlgoNames) {
-  for (Algo a : {Algo::DDPG, Algo::SC, Algo::CSC, Algo::USC_NR, Algo::USC}) EXPECT_EQ(parse_algo(to_string(a)), a);
-  EXPECT_THROW(parse_algo("SC"), UscError);
 }
 
 // Zero costs on non-terminal transitions: the true cost value is 0 everywhere. USC's term as written

@@ -78,7 +78,7 @@ TEST(LoaderErrors, NegativeRadius) {
 }
 
 TEST(LoaderErrors, NonFiniteNumber) {
-  expect_error("objects:\n  - kind: goal\n    keepout: .nan\n", "t.yaml:3:14: objects[0].keepout: ", "expected a number");
+  expect_error("objects:\n  - kind: goal\n    keepout: .nan\n", "t.yaml:3:14: objects[0].keepout: ", "must be finite, got '.nan'");
   expect_error("objects:\n  - kind: goal\n    keepout: inf\n", "t.yaml:3:14: objects[0].keepout: ", "expected a number");
 }
 
@@ -102,7 +102,7 @@ TEST(LoaderErrors, LidarBinsAtLeastOne) {
 }
 
 TEST(LoaderErrors, InvalidChoiceListsValid) {
-  expect_error(std::string("task: race\n") + kMinimal, "t.yaml:1:7: task: ", "'race' is not valid (valid: goal, button)");
+  expect_error(std::string("task: race\n") + kMinimal, "t.yaml:1:7: task: ", "'race' is not a valid choice (valid: goal, button)");
   expect_error(std::string("cost: {mode: sum}\n") + kMinimal, "t.yaml:1:14: cost.mode: ",
                "(valid: indicator, raw_sum)");
   expect_error("objects:\n  - kind: lava\n", "t.yaml:2:11: objects[0].kind: ",

@@ -116,12 +116,31 @@ TEST(Config, PrecedenceDefaultsEnvSectionSetFlags) {
 
 TEST(Config, IntegerLiteralsAndLists) {
   auto r = request();
-  r.sets = {"train.steps=1e6", "agent.actor_hidden=[32, 16]", "agent.critic_hidden=8", "train.checkpoint_replay=no"};
+  r.sets = {"train.steps=1e6", "agent.actor_hidden=[32, 16]", "agent.critic_hidden=8", "train.checkpoint_replay=False"};
   const RunConfig rc = resolve_config(r);
   EXPECT_EQ(rc.train.steps, 1000000);
   EXPECT_EQ(rc.agent.actor_hidden, (std::vector<int>{32, 16}));
   EXPECT_EQ(rc.agent.critic_hidden, (std::vector<int>{8}));
   EXPECT_FALSE(rc.train.checkpoint_replay);
+}
+
+// Booleans follow YAML 1.2 (common/scalars.h), as in scenario files and the agent's own keys: YAML 1.1's
+// yes/no/on/off and the numbers 1/0 are rejected, so a typo cannot silently flip a flag.
+TEST(ConfigErrors, BooleansAreTrueOrFalse) {
+  for (const char* v : {"true", "True", "TRUE"}) {
+    auto r = request();
+    r.sets = {"train.checkpoint_replay=false", std::string("train.checkpoint_replay=") + v};
+    EXPECT_TRUE(resolve_config(r).train.checkpoint_replay) << v;
+  }
+  for (const char* v : {"yes", "no", "on", "off", "1", "0"}) {
+    auto r = request();
+    r.sets = {std::string("train.checkpoint_replay=") + v};
+    const std::string m = error_of(r);
+    EXPECT_TRUE(has(m, std::string("train.checkpoint_replay: expected true or false, got '") + v +
+                           "' (valid: true, false)")) << m;
+  }
+  const std::string m = file_error("defaults:\n  agent:\n    usc.log_mean_exp: on\n");
+  EXPECT_TRUE(has(m, "bad.yaml:3:23: agent.usc.log_mean_exp: expected true or false, got 'on'")) << m;
 }
 
 TEST(ConfigErrors, UnknownKeyNamesFileLineColumnAndSuggests) {
@@ -131,17 +150,17 @@ TEST(ConfigErrors, UnknownKeyNamesFileLineColumnAndSuggests) {
 
 TEST(ConfigErrors, BadValuesNameTheProblemAndTheValidValues) {
   std::string m = file_error("defaults:\n  agent:\n    batch: abc\n");
-  EXPECT_TRUE(has(m, "bad.yaml:3:12: agent.batch: expected an integer, got \"abc\" (valid: 1 to 65536)")) << m;
+  EXPECT_TRUE(has(m, "bad.yaml:3:12: agent.batch: expected an integer, got 'abc' (valid: 1 <= batch <= 65536)")) << m;
   m = file_error("defaults:\n  train:\n    eval_episodes: -1\n");
-  EXPECT_TRUE(has(m, "bad.yaml:3:20: train.eval_episodes: -1 is out of range (valid: 0 to 100000)")) << m;
+  EXPECT_TRUE(has(m, "bad.yaml:3:20: train.eval_episodes: -1 is out of range (valid: 0 <= eval_episodes <= 100000)")) << m;
   m = file_error("defaults:\n  train:\n    progress: fancy\n");
-  EXPECT_TRUE(has(m, "train.progress: \"fancy\" is not a valid choice (valid: auto, bar, lines, none)")) << m;
+  EXPECT_TRUE(has(m, "train.progress: 'fancy' is not a valid choice (valid: auto, bar, lines, none)")) << m;
   m = file_error("defaults:\n  agent:\n    tau: 1.5\n");
-  EXPECT_TRUE(has(m, "bad.yaml:3:10: agent.tau: 1.5 is out of range (valid: 0 to 1)")) << m;
+  EXPECT_TRUE(has(m, "bad.yaml:3:10: agent.tau: 1.5 is out of range (valid: 0 <= tau <= 1)")) << m;
   m = file_error("defaults:\n  agent:\n    actor_hidden: [64, x]\n");
-  EXPECT_TRUE(has(m, "agent.actor_hidden: expected an integer, got \"x\"")) << m;
+  EXPECT_TRUE(has(m, "agent.actor_hidden: expected an integer, got 'x'")) << m;
   m = file_error("defaults:\n  train:\n    steps: 1.5\n");
-  EXPECT_TRUE(has(m, "train.steps: expected an integer, got \"1.5\"")) << m;
+  EXPECT_TRUE(has(m, "train.steps: expected an integer, got '1.5'")) << m;
   m = file_error("defaults:\n  train:\n    checkpoint_replay: maybe\n");
   EXPECT_TRUE(has(m, "expected true or false")) << m;
   m = file_error("defaults:\n  agent:\n    lr_actor: .nan\n");
@@ -180,7 +199,7 @@ TEST(ConfigErrors, SetProblems) {
   auto r = request();
   r.sets = {"agent.batch=abc"};
   std::string m = error_of(r);
-  EXPECT_TRUE(has(m, "--set agent.batch=abc: agent.batch: expected an integer, got \"abc\"")) << m;
+  EXPECT_TRUE(has(m, "--set agent.batch=abc: agent.batch: expected an integer, got 'abc'")) << m;
   r.sets = {"nokey"};
   m = error_of(r);
   EXPECT_TRUE(has(m, "--set nokey: expected key=value")) << m;
