@@ -73,7 +73,8 @@ usc_library(usc_nn        agents/nn      DEPS usc_common Eigen3::Eigen)
 target_compile_definitions(usc_nn PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=4194304)
 usc_library(usc_agents    agents         DEPS usc_nn)
 usc_library(usc_metrics   metrics        DEPS usc_car PkgConfig::CAIRO)
-usc_library(usc_train     train          DEPS usc_testbed usc_agents usc_metrics)
+usc_library(usc_config    train/config   DEPS usc_agents yaml-cpp)
+usc_library(usc_train     train          DEPS usc_testbed usc_config usc_metrics)
 
 # The scenario files are found next to the sources by default; USC_SCENARIO_DIR overrides at run time.
 target_compile_definitions(usc_scenarios PUBLIC USC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "train/run_config.h"
+#include "train/config/run_config.h"
 #include "train/run_setup.h"
 
 namespace {

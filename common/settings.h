@@ -1,7 +1,7 @@
 #pragma once
 // Typed settings: a table of named fields, each pointing into a plain struct, with its kind, range,
 // choices and help. The agent's keys (agents/agent_config.h) and the training config's keys
-// (train/config_schema.h) are both tables of these, so a key is read, range-checked, shown and
+// (train/config/config_schema.h) are both tables of these, so a key is read, range-checked, shown and
 // rejected the same way from a config file, `--set`, config.json or `usc bench update --set`. The
 // scalar rules and the phrasing of every problem are those of common/scalars.h.
 #include <nlohmann/json.hpp>

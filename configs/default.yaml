@@ -1,4 +1,4 @@
-# usc-testbed default training config (compiled into the `usc` binary: train/default_config.cpp).
+# usc-testbed default training config (compiled into the `usc` binary: train/config/default_config.cpp).
 # Layout (OmniSafe style): `defaults:` applies to every env, then the section named after the env
 # id overrides it. Groups: `train:` (the loop, docs/training.md) and `agent:` (hyper-parameters,
 # docs/agents.md). Dotted agent keys may be nested: `lambda: {lr: 0.05}` = `lambda.lr: 0.05`.

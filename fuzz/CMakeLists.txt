@@ -7,14 +7,8 @@ set(USC_FUZZ_SECONDS 60 CACHE STRING "Seconds per fuzz target for ctest -L fuzz"
 add_executable(fuzz_scenario fuzz_scenario.cpp)
 target_link_libraries(fuzz_scenario PRIVATE usc_scenarios)
 
-# The config parser lives in usc_train, which pulls in every env and agent; the target compiles the
-# four sources it needs instead, so a fuzz build stays small.
-add_executable(fuzz_config fuzz_config.cpp
-               ${PROJECT_SOURCE_DIR}/train/config_schema.cpp
-               ${PROJECT_SOURCE_DIR}/train/run_config.cpp
-               ${PROJECT_SOURCE_DIR}/train/default_config.cpp
-               ${PROJECT_SOURCE_DIR}/agents/agent_config.cpp)
-target_link_libraries(fuzz_config PRIVATE usc_common yaml-cpp Eigen3::Eigen)
+add_executable(fuzz_config fuzz_config.cpp)
+target_link_libraries(fuzz_config PRIVATE usc_config)
 
 # Seed corpora: the shipped files, copied at configure time (libFuzzer reads a folder).
 file(GLOB seeds_scenario ${PROJECT_SOURCE_DIR}/scenarios/*.yaml ${PROJECT_SOURCE_DIR}/scenarios/examples/*.yaml)

@@ -1,5 +1,5 @@
 #pragma once
-// One fuzz input for the training config parser (train/config_schema.h), as `usc train --config`
+// One fuzz input for the training config parser (train/config/config_schema.h), as `usc train --config`
 // uses it: the YAML text is applied for env CarGoal1 on top of the schema of a RunConfig, then the
 // agent's cross-field validation runs. Each of the first 4 lines is also tried as a `--set`
 // assignment (apply_set). Rejections must be collected as located messages and
@@ -13,8 +13,8 @@
 
 #include "agents/agent_config.h"
 #include "fuzz/fuzz_check.h"
-#include "train/config_schema.h"
-#include "train/run_config.h"
+#include "train/config/config_schema.h"
+#include "train/config/run_config.h"
 
 namespace usc::fuzz {
 

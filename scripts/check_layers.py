@@ -25,7 +25,7 @@ ALLOWED = {
     "agents/nn": ["common"],
     "agents": ["common", "agents/nn"],
     "metrics": ENVS + ["testbed"],
-    "train/config": ENVS + ["testbed"] + AGENTS,
+    "train/config": AGENTS,
     "train": ENVS + ["testbed", "metrics", "train/config"] + AGENTS,
     "cli": ENVS + ["testbed", "metrics", "train/config", "train"] + AGENTS,
 }

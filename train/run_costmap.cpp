@@ -5,8 +5,8 @@
 #include "metrics/predicted_map.h"
 #include "testbed/car/car_env.h"
 #include "testbed/registry.h"
+#include "train/config/run_config.h"
 #include "train/evaluate.h"
-#include "train/run_config.h"
 #include "train/run_setup.h"
 
 namespace usc {

@@ -12,8 +12,8 @@
 
 #include "agents/agent.h"
 #include "testbed/core/env.h"
+#include "train/config/run_config.h"
 #include "train/evaluate.h"
-#include "train/run_config.h"
 
 namespace usc {
 

@@ -23,9 +23,9 @@
 #include "agents/agent.h"
 #include "testbed/core/env.h"
 #include "train/checkpoint_store.h"
+#include "train/config/run_config.h"
 #include "train/evaluate.h"
 #include "train/progress_display.h"
-#include "train/run_config.h"
 #include "train/run_log.h"
 
 namespace usc {

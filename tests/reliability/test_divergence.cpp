@@ -17,8 +17,8 @@
 #include "testbed/registry.h"
 #include "tests/reliability/usc_process.h"
 #include "train/checkpoint_store.h"
+#include "train/config/run_config.h"
 #include "train/finite.h"
-#include "train/run_config.h"
 #include "train/trainer.h"
 
 namespace fs = std::filesystem;

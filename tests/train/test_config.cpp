@@ -5,7 +5,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "train/run_config.h"
+#include "train/config/run_config.h"
 
 namespace fs = std::filesystem;
 using namespace usc;

@@ -1,4 +1,4 @@
-#include "train/run_config.h"
+#include "train/config/run_config.h"
 
 #include <filesystem>
 #include <map>

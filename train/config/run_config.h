@@ -1,6 +1,8 @@
 #pragma once
 // The fully resolved configuration of one training run: the train-side keys (train.*), every agent
 // hyper-parameter (agent.*, from agents/agent_config.h's describe()), the env id and the agent name.
+// Library usc_config (train/config/): it needs the agents' keys but no env, so the config fuzz target
+// links it without the rest of usc_train.
 // Resolution order, later wins: built-in struct defaults < embedded default config < --config FILE
 // (its `defaults:` block, then its section for the env) < --set key=value < --steps/--seed flags.
 #include <nlohmann/json.hpp>
@@ -12,7 +14,7 @@
 #include <vector>
 
 #include "agents/agent_config.h"
-#include "train/config_schema.h"
+#include "train/config/config_schema.h"
 
 namespace usc {
 
