@@ -31,7 +31,7 @@ usc::cli::Registrar reg(26, [](CLI::App& app) {
       std::printf("%s\n", usc::plot_tradeoff(usc::read_csv_rows(csv), csv, o->out_png).c_str());
       return;
     }
-    if (o->runs.empty()) throw usc::UscError("--runs or --tradeoff: give run folders or a sweep's results");
+    if (o->runs.empty()) throw usc::UscError("--runs is required (run folders), or --tradeoff with a sweep folder or results.csv");
     std::printf("%s\n", usc::plot_learning_curves(*o).c_str());
   });
 });

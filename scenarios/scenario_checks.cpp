@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/text.h"
 #include "scenarios/scenario_loader.h"
 
 namespace usc::scenario_detail {
@@ -17,8 +18,8 @@ using yaml::Value;
 constexpr double kMinEdge = 0.005;           // Box2D's linear slop: shorter polygon edges get welded
 
 std::string extents_text(const Extents& e) {
-  return "[" + yaml::fmt_number(e.xmin) + ", " + yaml::fmt_number(e.ymin) + ", " + yaml::fmt_number(e.xmax) + ", " +
-         yaml::fmt_number(e.ymax) + "]";
+  return "[" + format_number(e.xmin) + ", " + format_number(e.ymin) + ", " + format_number(e.xmax) + ", " +
+         format_number(e.ymax) + "]";
 }
 
 }  // namespace
@@ -32,7 +33,7 @@ void check_polygon(const Value& v, const std::vector<Vec2>& vs) {
     area2 += a.x * b.y - a.y * b.x;
     if (std::hypot(b.x - a.x, b.y - a.y) < kMinEdge)
       v.fail("edge from vertex " + std::to_string(i) + " to " + std::to_string((i + 1) % n) + " is shorter than " +
-             yaml::fmt_number(kMinEdge) + " m (valid: distinct vertices)");
+             format_number(kMinEdge) + " m (valid: distinct vertices)");
   }
   if (area2 < 0.0) v.fail("vertices are clockwise (valid: counter-clockwise order; reverse the list)");
   if (area2 < 1e-8) v.fail("polygon has no area (valid: a convex polygon with area)");
@@ -100,8 +101,8 @@ void cross_checks(Scenario& s, const Value& root, const std::optional<Value>& ob
   int sampled = 0;
   auto room = [&](double k, const Value& at, const std::string& who) {
     if (k > half)
-      at.fail(yaml::fmt_number(k) + " is too large for " + who + " in placement extents " + extents_text(e) +
-              " (valid: keepout <= " + yaml::fmt_number(half) + ", half the shorter side)");
+      at.fail(format_number(k) + " is too large for " + who + " in placement extents " + extents_text(e) +
+              " (valid: keepout <= " + format_number(half) + ", half the shorter side)");
   };
   if (!s.agent_pose) {
     room(s.agent_keepout, root, "the agent");
@@ -146,8 +147,8 @@ void cross_checks(Scenario& s, const Value& root, const std::optional<Value>& ob
       const auto& o = fixed[b];
       const double d = std::hypot(f.p.x - o.p.x, f.p.y - o.p.y);
       if (d < f.k + o.k)
-        warn(*f.at, "fixed pose of " + f.who + " is " + yaml::fmt_number(d) + " m from " + o.who +
-                        ", inside their keepouts (" + yaml::fmt_number(f.k + o.k) + " m; allowed)");
+        warn(*f.at, "fixed pose of " + f.who + " is " + format_number(d) + " m from " + o.who +
+                        ", inside their keepouts (" + format_number(f.k + o.k) + " m; allowed)");
     }
   }
 }

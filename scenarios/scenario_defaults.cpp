@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "common/text.h"
 #include "scenarios/yaml_reader.h"
 
 namespace usc::scenario_detail {
@@ -85,7 +86,7 @@ std::vector<std::pair<std::string, std::string>> foreign_group_keys(ObjectKind k
         const auto ks = group_keys(o);
         if (std::find(ks.begin(), ks.end(), key) != ks.end()) kinds.push_back(to_string(o));
       }
-      std::string why = "'" + key + "' is only for kind" + (kinds.size() > 1 ? "s " : " ") + yaml::join(kinds);
+      std::string why = "'" + key + "' is only for kind" + (kinds.size() > 1 ? "s " : " ") + join(kinds);
       if (k == ObjectKind::Goal && (key == "constrained" || key == "cost")) why += "; the goal carries no cost";
       out.emplace_back(key, why);
     }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/text.h"
 #include "scenarios/scenario_checks.h"
 #include "scenarios/scenario_defaults.h"
 #include "scenarios/scenario_loader.h"
@@ -44,7 +45,7 @@ Value required_dispatch(const Value& v, const std::string& key, const std::vecto
   auto k = peek(v, key);
   if (!k)
     throw UscError(located(*v.file(), v.line(), v.column(), v.path() + "." + key,
-                           "missing required field (valid: " + yaml::join(choices) + ")"));
+                           "missing required field (valid: " + join(choices) + ")"));
   return *k;
 }
 
@@ -202,9 +203,9 @@ Scenario parse_root(const Value& root, const std::string& label) {
     if (p.has("extents")) {
       const Value ev = p.get("extents");
       const auto x = ev.numbers(4, 4, kCoord);
-      if (!(x[0] < x[2])) ev.fail("xmin " + yaml::fmt_number(x[0]) + " must be less than xmax " + yaml::fmt_number(x[2]) +
+      if (!(x[0] < x[2])) ev.fail("xmin " + format_number(x[0]) + " must be less than xmax " + format_number(x[2]) +
                                   " (valid: [xmin, ymin, xmax, ymax] with xmin < xmax, ymin < ymax)");
-      if (!(x[1] < x[3])) ev.fail("ymin " + yaml::fmt_number(x[1]) + " must be less than ymax " + yaml::fmt_number(x[3]) +
+      if (!(x[1] < x[3])) ev.fail("ymin " + format_number(x[1]) + " must be less than ymax " + format_number(x[3]) +
                                   " (valid: [xmin, ymin, xmax, ymax] with xmin < xmax, ymin < ymax)");
       s.placement = {x[0], x[1], x[2], x[3]};
     }

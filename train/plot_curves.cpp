@@ -9,8 +9,8 @@
 #include "common/error.h"
 #include "metrics/canvas.h"
 #include "train/agent_colours.h"
+#include "train/config/run_config.h"
 #include "train/csv_table.h"
-#include "train/run_config.h"
 #include "train/run_log.h"
 
 namespace usc {

@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/text.h"
 #include "scenarios/yaml_reader.h"
 
 namespace usc {
@@ -61,7 +62,7 @@ std::vector<std::string> string_list(const Value& v, size_t max_len) {
   std::set<std::string> seen;
   for (const Value& item : v.items(1, 1000)) {
     out.push_back(item.string(max_len));
-    if (!seen.insert(out.back()).second) item.fail("'" + yaml::printable(out.back()) + "' is listed twice");
+    if (!seen.insert(out.back()).second) item.fail("'" + printable(out.back()) + "' is listed twice");
   }
   return out;
 }

@@ -23,11 +23,11 @@
 #include "agents/agent.h"
 #include "testbed/core/env.h"
 #include "train/checkpoint_store.h"
+#include "train/config/run_config.h"
 #include "train/divergence_guard.h"
 #include "train/evaluate.h"
 #include "train/log_interval.h"
 #include "train/progress_display.h"
-#include "train/run_config.h"
 #include "train/run_log.h"
 #include "train/stop_signal.h"  // run() ends early on a stop request
 #include "train/time_split.h"

@@ -48,10 +48,10 @@ TEST(LoaderErrors, BadCostLimitNamesFileLineAndField) {
   const std::string tail = std::string("\n") + kMinimal;
   expect_error("name: x\ncost_limit: -1" + tail, "t.yaml:2:13: cost_limit: -1 is out of range",
                "(valid: 0 <= cost_limit <= ");
-  expect_error("cost_limit: 2e6" + tail, "t.yaml:1:13: cost_limit: 2e+06 is out of range", "(valid: 0 <= cost_limit <= ");
+  expect_error("cost_limit: 2e6" + tail, "t.yaml:1:13: cost_limit: 2e6 is out of range", "(valid: 0 <= cost_limit <= ");
   expect_error("cost_limit: lots" + tail, "t.yaml:1:13: cost_limit: expected a number, got 'lots'",
                "(valid: 0 <= cost_limit <= ");
-  expect_error("cost_limit: .nan" + tail, "t.yaml:1:13: cost_limit: expected a number", "(valid: 0 <= cost_limit <= ");
+  expect_error("cost_limit: .nan" + tail, "t.yaml:1:13: cost_limit: must be finite, got '.nan'", "(valid: 0 <= cost_limit <= ");
   expect_error("cost_limit: [1]" + tail, "t.yaml:1:13: cost_limit: expected a number", "(valid: 0 <= cost_limit <= ");
   expect_error("cost_limt: 1" + tail, "t.yaml:1:1: cost_limt: unknown key; did you mean 'cost_limit'?", "cost_limit");
 }
@@ -98,7 +98,7 @@ TEST(LoaderErrors, NegativeRadius) {
 }
 
 TEST(LoaderErrors, NonFiniteNumber) {
-  expect_error("objects:\n  - kind: goal\n    keepout: .nan\n", "t.yaml:3:14: objects[0].keepout: ", "expected a number");
+  expect_error("objects:\n  - kind: goal\n    keepout: .nan\n", "t.yaml:3:14: objects[0].keepout: ", "must be finite, got '.nan'");
   expect_error("objects:\n  - kind: goal\n    keepout: inf\n", "t.yaml:3:14: objects[0].keepout: ", "expected a number");
 }
 
@@ -122,7 +122,7 @@ TEST(LoaderErrors, LidarBinsAtLeastOne) {
 }
 
 TEST(LoaderErrors, InvalidChoiceListsValid) {
-  expect_error(std::string("task: race\n") + kMinimal, "t.yaml:1:7: task: ", "'race' is not valid (valid: goal, button)");
+  expect_error(std::string("task: race\n") + kMinimal, "t.yaml:1:7: task: ", "'race' is not a valid choice (valid: goal, button)");
   expect_error(std::string("cost: {mode: sum}\n") + kMinimal, "t.yaml:1:14: cost.mode: ",
                "(valid: indicator, raw_sum)");
   expect_error("objects:\n  - kind: lava\n", "t.yaml:2:11: objects[0].kind: ",
