@@ -41,7 +41,21 @@ ActorCriticAgent::ActorCriticAgent(const AgentConfig& config, uint64_t seed) : c
   refine_opt_.init(qc_.num_params(), static_cast<float>(cfg_.usc_refine_lr));
   replay_.init(O, M, cfg_.replay_capacity);
   noise_.init(cfg_.noise, M, cfg_.noise_sigma, cfg_.ou_theta, cfg_.ou_dt);
-  lagrange_.init(cfg_.lambda_init, cfg_.lambda_lr, cfg_.lambda_max, cfg_.cost_limit, cfg_.lambda_window);
+  LagrangeConfig lc;
+  lc.mode = cfg_.lambda_mode;
+  lc.lambda0 = cfg_.lambda_init;
+  lc.lr = cfg_.lambda_lr;
+  lc.lambda_max = cfg_.lambda_max;
+  lc.cost_limit = cfg_.cost_limit;
+  lc.window = cfg_.lambda_window;
+  lc.epoch_steps = cfg_.lambda_epoch_steps;
+  lc.kp = cfg_.lambda_kp;
+  lc.ki = cfg_.lambda_ki;
+  lc.kd = cfg_.lambda_kd;
+  lc.p_ema = cfg_.lambda_p_ema;
+  lc.d_ema = cfg_.lambda_d_ema;
+  lc.d_delay = cfg_.lambda_d_delay;
+  lagrange_.init(lc);
   obs_stats_.init(O);
 
   replay_.prepare_batch(batch_, B);
@@ -105,6 +119,7 @@ void ActorCriticAgent::store(const float* obs, const float* action, float reward
                              const float* next_obs, bool terminal) {
   replay_.add(obs, action, reward, cost, next_obs, terminal);
   obs_stats_.add(obs);
+  lagrange_.env_step();
 }
 
 void ActorCriticAgent::critic_input(MlpWork& w, const Eigen::MatrixXf& S, const Eigen::MatrixXf& A) {

@@ -51,6 +51,13 @@ struct AgentConfig {
   double lambda_lr = 0.01;
   double lambda_max = 100.0;
   int lambda_window = 10;
+  // How lambda moves (agents/lagrange.h): plain ascent (as above) or the PID Lagrangian of Stooke
+  // et al. (2020); at every episode end or once per `lambda_epoch_steps` env steps.
+  std::string lambda_mode = "ascent";  // ascent | pid
+  int64_t lambda_epoch_steps = 0;      // 0 = at each episode end
+  double lambda_kp = 0.0, lambda_ki = 0.01, lambda_kd = 0.0;
+  double lambda_p_ema = 0.95, lambda_d_ema = 0.95;
+  int lambda_d_delay = 10;
 
   // CSC (reference A1, A3).
   double csc_alpha = 0.5;           // CQL weight

@@ -1,0 +1,169 @@
+// Tests agents/lagrange.{h,cpp}: the ascent step as exact values, the PID Lagrangian against a
+// literal transcription of OmniSafe's PIDLagrangian.pid_update (a deque and three EMAs), the per-epoch
+// schedule, and the PID state surviving an agent checkpoint.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+
+#include "agents/actor_critic_agent.h"
+#include "agents/lagrange.h"
+
+namespace usc {
+namespace {
+
+TEST(Lagrange, AscentStepIsLrTimesTheViolationOfTheWindowMean) {
+  Lagrange l;
+  l.init(0.0, 0.1, 100.0, 2.0, 2);
+  l.end_episode(5.0);  // mean 5: lambda = 0 + 0.1 (5 - 2) = 0.3
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.1 * 3.0);
+  l.end_episode(1.0);  // mean 3: + 0.1
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.1 * 3.0 + 0.1 * 1.0);
+  l.end_episode(0.0);  // window 2: mean (1 + 0) / 2 = 0.5 -> - 0.15
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.1 * 3.0 + 0.1 * 1.0 - 0.1 * 1.5);
+  l.end_episode(0.0);  // mean 0: - 0.2
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.1 * 3.0 + 0.1 * 1.0 - 0.1 * 1.5 - 0.1 * 2.0);
+  l.end_episode(0.0);  // - 0.2 again: clamped at 0
+  EXPECT_EQ(l.lambda(), 0.0);
+}
+
+// OmniSafe 0.5 PIDLagrangian.pid_update, transcribed (diff_norm and sum_norm off).
+struct OmniSafePid {
+  double kp, ki, kd, a_p, a_d, limit, upper;
+  std::deque<double> cost_ds;
+  size_t delay;
+  double pid_i, delta_p = 0.0, cost_d = 0.0, penalty = 0.0;
+  OmniSafePid(double kp_, double ki_, double kd_, double ap, double ad, size_t d, double lim, double init, double up)
+      : kp(kp_), ki(ki_), kd(kd_), a_p(ap), a_d(ad), limit(lim), upper(up), delay(d), pid_i(init) {
+    cost_ds.push_back(0.0);
+  }
+  void update(double ep_cost_avg) {
+    const double delta = ep_cost_avg - limit;
+    pid_i = std::max(0.0, pid_i + delta * ki);
+    delta_p = a_p * delta_p + (1 - a_p) * delta;
+    cost_d = a_d * cost_d + (1 - a_d) * ep_cost_avg;
+    const double pid_d = std::max(0.0, cost_d - cost_ds.front());
+    const double pid_o = kp * delta_p + pid_i + kd * pid_d;
+    penalty = std::min(std::max(0.0, pid_o), upper);
+    cost_ds.push_back(cost_d);
+    if (cost_ds.size() > delay) cost_ds.pop_front();
+  }
+};
+
+TEST(Lagrange, PidMatchesOmniSafesUpdateStepByStep) {
+  LagrangeConfig c;
+  c.mode = "pid";
+  c.kp = 0.4;
+  c.ki = 0.05;
+  c.kd = 2.0;
+  c.p_ema = 0.9;
+  c.d_ema = 0.8;
+  c.d_delay = 3;
+  c.cost_limit = 5.0;
+  c.lambda0 = 0.2;
+  c.lambda_max = 4.0;
+  c.window = 1;  // Jbar_C = the episode's cost, as OmniSafe's per-epoch mean of one episode
+  Lagrange l;
+  l.init(c);
+  OmniSafePid ref(0.4, 0.05, 2.0, 0.9, 0.8, 3, 5.0, 0.2, 4.0);
+  const double costs[] = {12, 30, 8, 2, 0, 0, 40, 60, 9, 1, 0, 3, 100, 0, 0};
+  for (double cost : costs) {
+    l.end_episode(cost);
+    ref.update(cost);
+    EXPECT_NEAR(l.lambda(), ref.penalty, 1e-12) << "after cost " << cost;
+  }
+  EXPECT_DOUBLE_EQ(l.lambda(), 4.0) << "the spike of 100 saturates at lambda.max";
+}
+
+TEST(Lagrange, PidIntegralAloneIsPlainAscentWithAFloor) {
+  LagrangeConfig c;
+  c.mode = "pid";
+  c.ki = 0.1;
+  c.cost_limit = 2.0;
+  c.window = 1;
+  Lagrange l;
+  l.init(c);
+  l.end_episode(5.0);
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.3);
+  l.end_episode(0.0);
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.1);
+  l.end_episode(0.0);
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.0);
+  EXPECT_DOUBLE_EQ(l.integral_, 0.0) << "anti-windup: the integral never goes below 0";
+}
+
+TEST(Lagrange, PerEpochUpdatesUseTheEpochsEpisodesOnly) {
+  LagrangeConfig c;
+  c.lr = 0.1;
+  c.cost_limit = 1.0;
+  c.epoch_steps = 4;
+  Lagrange l;
+  l.init(c);
+  for (int i = 0; i < 3; ++i) l.env_step();
+  l.end_episode(3.0);
+  l.end_episode(5.0);
+  EXPECT_EQ(l.lambda(), 0.0) << "episode ends do not move lambda in epoch mode";
+  l.env_step();  // step 4: epoch mean (3 + 5) / 2 = 4 -> + 0.1 * 3
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.3);
+  for (int i = 0; i < 4; ++i) l.env_step();  // an epoch without an episode end: no update
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.3);
+  l.end_episode(0.0);
+  for (int i = 0; i < 4; ++i) l.env_step();  // mean 0 -> - 0.1
+  EXPECT_NEAR(l.lambda(), 0.2, 1e-15);
+}
+
+AgentConfig small_config(const std::string& mode, int64_t epoch) {
+  AgentConfig c;
+  c.algo = Algo::SC;
+  c.obs_dim = 3;
+  c.act_dim = 1;
+  c.actor_hidden = {4};
+  c.critic_hidden = {4};
+  c.batch = 8;
+  c.replay_capacity = 64;
+  c.cost_limit = 1.0;
+  c.lambda_mode = mode;
+  c.lambda_epoch_steps = epoch;
+  c.lambda_kp = 0.5;
+  c.lambda_kd = 1.0;
+  c.lambda_d_delay = 2;
+  return c;
+}
+
+TEST(Lagrange, PidAndEpochStateSurviveAnAgentCheckpoint) {
+  const std::string path = ::testing::TempDir() + "/usc_lagrange_ckpt.bin";
+  const float obs[3] = {0.1f, 0.2f, 0.3f}, act[1] = {0.5f};
+  for (int64_t epoch : {0, 3}) {
+    ActorCriticAgent a(small_config("pid", epoch), 7), b(small_config("pid", epoch), 7);
+    const double costs[] = {4, 0, 9, 2, 7, 1};
+    for (int i = 0; i < 3; ++i) {
+      a.store(obs, act, 0.f, 0.f, obs, false);
+      a.end_episode(costs[i]);
+    }
+    a.save(path, false);
+    b.load(path);
+    for (int i = 3; i < 6; ++i) {
+      for (ActorCriticAgent* x : {&a, &b}) {
+        x->store(obs, act, 0.f, 0.f, obs, false);
+        x->end_episode(costs[i]);
+      }
+      EXPECT_EQ(a.lambda(), b.lambda()) << "epoch " << epoch << ", episode " << i;
+    }
+    EXPECT_GT(a.lambda(), 0.0);
+    // A plain-ascent agent cannot load a PID checkpoint (nor the reverse): one clear error.
+    ActorCriticAgent plain(small_config("ascent", 0), 7);
+    a.save(path, false);
+    try {
+      plain.load(path);
+      FAIL() << "loaded a PID checkpoint into an ascent agent";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("PID/epoch terms"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace usc
