@@ -2,6 +2,7 @@
 // expansion order and the stable item ids.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -146,6 +147,16 @@ TEST(SweepPlan, RecomputedIdMatchesAndManifestRoundTrips) {
   ASSERT_EQ(r.items.size(), m.items.size());
   for (size_t i = 0; i < m.items.size(); ++i) EXPECT_EQ(item_to_json(r.items[i]), item_to_json(m.items[i]));
   EXPECT_THROW(read_manifest(dir + "/nope"), UscError);
+}
+
+TEST(SweepPlan, ShippedGridFilesPlan) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(USC_SOURCE_DIR) + "/configs/grids")) {
+    const SweepManifest m = plan_sweep(load_grid(e.path().string()));
+    EXPECT_GT(m.items.size(), 0u) << e.path();
+    ++n;
+  }
+  EXPECT_GT(n, 0);
 }
 
 }  // namespace
