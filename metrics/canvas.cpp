@@ -58,6 +58,27 @@ std::string Canvas::png() const {
   return out;
 }
 
+RgbImage Canvas::rgb() const {
+  cairo_surface_flush(surface_.get());
+  RgbImage img;
+  img.width = width_;
+  img.height = height_;
+  img.pixels.resize(static_cast<size_t>(width_) * height_ * 3);
+  const unsigned char* data = cairo_image_surface_get_data(surface_.get());
+  const int stride = cairo_image_surface_get_stride(surface_.get());
+  uint8_t* out = img.pixels.data();
+  for (int y = 0; y < height_; ++y) {
+    // RGB24 keeps each pixel in a native-endian uint32 as 0x00RRGGBB.
+    const auto* row = reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * stride);
+    for (int x = 0; x < width_; ++x) {
+      *out++ = static_cast<uint8_t>(row[x] >> 16);
+      *out++ = static_cast<uint8_t>(row[x] >> 8);
+      *out++ = static_cast<uint8_t>(row[x]);
+    }
+  }
+  return img;
+}
+
 void Canvas::save_png(const std::string& path) const { write_png(path, png()); }
 
 void write_png(const std::string& path, const std::string& png_bytes) {

@@ -4,6 +4,7 @@
 // tick labels, and PNG output (bytes, or a file written atomically).
 #include <cairo.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,12 @@
 #include "metrics/colormap.h"
 
 namespace usc {
+
+// Raw pixels: height rows of width x 3 bytes (R, G, B), top row first (numpy's H x W x 3 uint8).
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<uint8_t> pixels;
+};
 
 // A white RGB picture of width x height pixels.
 class Canvas {
@@ -21,6 +28,7 @@ class Canvas {
   int width() const { return width_; }
   int height() const { return height_; }
   std::string png() const;                       // the picture as PNG bytes
+  RgbImage rgb() const;                          // the same pixels, unencoded
   void save_png(const std::string& path) const;  // write_png(path, png())
 
  private:

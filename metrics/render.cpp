@@ -263,11 +263,10 @@ void check_grid(const Grid& g) {
   if (!(g.box.xmax > g.box.xmin) || !(g.box.ymax > g.box.ymin)) throw UscError("png: map has empty extents");
 }
 
-}  // namespace
-
-std::string layout_png(const Scene& scene, const Extents& box, int size, const std::string& title) {
-  const Canvas canvas(size, size);
+// The layout picture on a fresh canvas (layout_png and layout_rgb encode it differently).
+void draw_layout(const Canvas& canvas, const Scene& scene, const Extents& box, const std::string& title) {
   cairo_t* cr = canvas.cr();
+  const int size = canvas.width();
   const double font = std::clamp(size / 50.0, 8.0, 14.0);
   const double top = title.empty() ? 0.5 * font : 2.4 * font, pad = 0.5 * font;
   const double avail_w = size - 2 * pad, avail_h = size - top - pad;
@@ -283,7 +282,20 @@ std::string layout_png(const Scene& scene, const Extents& box, int size, const s
     set_rgb(cr, 0.05, 0.05, 0.05);
     draw_text(cr, size / 2.0, 1.6 * font, title, font * 1.1, 0.5, true);
   }
+}
+
+}  // namespace
+
+std::string layout_png(const Scene& scene, const Extents& box, int size, const std::string& title) {
+  const Canvas canvas(size, size);
+  draw_layout(canvas, scene, box, title);
   return canvas.png();
+}
+
+RgbImage layout_rgb(const Scene& scene, const Extents& box, int size, const std::string& title) {
+  const Canvas canvas(size, size);
+  draw_layout(canvas, scene, box, title);
+  return canvas.rgb();
 }
 
 std::string heatmap_png(const Grid& g, const Scene* scene, const HeatmapOptions& opt) {

@@ -23,6 +23,8 @@ struct HeatmapOptions {
 // A layout: placement square, hazards (every shape), goal, buttons, vases, pillars, gremlins
 // (with their circle), the car. `size` x `size` pixels.
 std::string layout_png(const Scene& scene, const Extents& box, int size, const std::string& title);
+// The same picture as raw RGB pixels (frames for videos and the Python module's render()).
+RgbImage layout_rgb(const Scene& scene, const Extents& box, int size, const std::string& title);
 // A heatmap of `g` (infinite cells are drawn grey) with the scene's outlines when `scene` is given.
 std::string heatmap_png(const Grid& g, const Scene* scene, const HeatmapOptions& opt);
 // Ground truth | predicted | difference N(P) - N(T), each with its colour bar, and the metrics.
