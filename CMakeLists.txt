@@ -13,6 +13,11 @@ option(USC_NATIVE "Compile with -march=native" ON)
 option(USC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(USC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(USC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(USC_PYTHON "Build the Python module usc_testbed (python/) when pybind11, python3-dev and numpy are found" ON)
+if(USC_PYTHON AND NOT USC_SANITIZE AND NOT USC_FUZZ)
+  # The libraries are linked into the Python extension, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
@@ -122,6 +127,10 @@ if(USC_BUILD_TESTS)
   add_test(NAME layers COMMAND ${USC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py
            ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(layers PROPERTIES LABELS layers)
+endif()
+
+if(USC_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(USC_BUILD_BENCH)
