@@ -68,11 +68,8 @@ pyb::dict costmap(const PyEnv& env, int grid, const pyb::object& mode, const pyb
     spec.reduce = r == "max" ? HeadingReduce::Max : HeadingReduce::Mean;
   }
   spec.headings = headings;
-  CostMaps maps;
-  {
-    pyb::gil_scoped_release free;
-    maps = ground_truth_maps(car.hazard_field(), spec, kAllMaps);
-  }
+  // With the GIL held: another Python thread cannot step this env while its hazard field is read.
+  const CostMaps maps = ground_truth_maps(car.hazard_field(), spec, kAllMaps);
   const Grid& g = maps.indicator;
   pyb::array_t<double> xs(g.cols), ys(g.rows);
   for (int c = 0; c < g.cols; ++c) xs.mutable_data()[c] = g.x(c);

@@ -18,7 +18,19 @@ PyEnv::PyEnv(const std::string& id, const pyb::dict& overrides) {
 
 void PyEnv::require_open(const char* what) const {
   if (closed_) throw std::runtime_error(std::string(what) + ": the env " + env_->spec().id + " is closed");
+  if (busy_)
+    throw std::runtime_error(std::string(what) + ": the env " + env_->spec().id +
+                             " is being stepped by another thread (use one env per thread)");
 }
+
+namespace {
+// Marks the env busy for the scope (the flag is only read and written with the GIL held).
+struct Busy {
+  explicit Busy(bool& b) : flag(b) { flag = true; }
+  ~Busy() { flag = false; }
+  bool& flag;
+};
+}  // namespace
 
 pyb::tuple PyEnv::reset(const pyb::object& seed, const pyb::object& options) {
   require_open("reset()");
@@ -26,6 +38,7 @@ pyb::tuple PyEnv::reset(const pyb::object& seed, const pyb::object& options) {
   parse_options(options, "reset()", "");
   const ResetResult* r;
   {
+    Busy busy(busy_);
     pyb::gil_scoped_release free;
     r = &env_->reset(sd);
   }
@@ -48,6 +61,7 @@ pyb::tuple PyEnv::step(pyb::handle action) {
   std::copy(a.data(), a.data() + n, action_.data());
   const StepResult* r;
   {
+    Busy busy(busy_);
     pyb::gil_scoped_release free;
     r = &env_->step(action_);
   }
@@ -92,6 +106,7 @@ pyb::array PyEnv::render(int size, const std::string& title) const {
   if (size < 16 || size > 8192) throw pyb::value_error("render(): size must be in [16, 8192] pixels, got " + std::to_string(size));
   RgbImage img;
   {
+    Busy busy(busy_);
     pyb::gil_scoped_release free;
     img = layout_rgb(scene_from_env(c), arena_extents(c.scenario()), size, title);
   }

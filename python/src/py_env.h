@@ -42,13 +42,16 @@ class PyEnv {
   const CarEnv& car(const char* what) const;  // the reset car env, for the cost field
 
  private:
-  void require_open(const char* what) const;
+  void require_open(const char* what) const;   // also refuses while another thread is inside step/reset
 
   std::unique_ptr<Env> env_;
   CarEnv* car_ = nullptr;          // env_ when it is a car level
   bool closed_ = false;
   bool needs_reset_ = true;
   bool ever_reset_ = false;
+  // Set (under the GIL) while reset or step runs with the GIL released: a second Python thread using
+  // the same env meanwhile gets a RuntimeError instead of a data race in C++.
+  mutable bool busy_ = false;
   Eigen::VectorXd action_;         // the step's action, copied before the GIL is released
 };
 

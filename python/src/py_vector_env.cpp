@@ -76,6 +76,7 @@ class PyVectorEnv {
       }
     } else {
       {
+        Busy busy(busy_);
         pyb::gil_scoped_release free;
         vec_->reset(sd);
       }
@@ -103,6 +104,7 @@ class PyVectorEnv {
     }
     std::memcpy(actions_.data(), a.data(), sizeof(double) * static_cast<size_t>(n) * m);
     {
+      Busy busy(busy_);
       pyb::gil_scoped_release free;
       vec_->step(actions_);
     }
@@ -135,7 +137,17 @@ class PyVectorEnv {
  private:
   void require_open(const char* what) const {
     if (closed_) throw std::runtime_error(std::string("VectorEnv.") + what + ": the vector env " + spec().id + " is closed");
+    if (busy_)
+      throw std::runtime_error(std::string("VectorEnv.") + what + ": the vector env " + spec().id +
+                               " is being stepped by another thread (use one vector env per thread)");
   }
+
+  // Set (under the GIL) while the envs run with the GIL released; see require_open.
+  struct Busy {
+    explicit Busy(bool& b) : flag(b) { flag = true; }
+    ~Busy() { flag = false; }
+    bool& flag;
+  };
 
   pyb::array_t<double> observations(const Eigen::MatrixXd& obs) const {
     return copy_rows(obs.data(), obs.cols(), obs.rows());
@@ -216,6 +228,7 @@ class PyVectorEnv {
   std::vector<uint8_t> ended_;     // the last step ended env i's episode
   bool closed_ = false;
   bool ever_reset_ = false;
+  bool busy_ = false;
 };
 
 }  // namespace

@@ -174,3 +174,44 @@ def test_run_folder_errors(tmp_path, trained_run):
     critic = usc.load_cost_critic(trained_run)
     with pytest.raises(ValueError, match="same number of samples"):
         critic(np.zeros((2, critic.obs_dim)), np.zeros((3, critic.act_dim)))
+
+
+def test_a_second_thread_on_the_same_env_is_refused():
+    """While one thread is inside Env.step (GIL released), another thread's call on the same env raises
+    instead of racing in C++. With a 10 s switch interval the main thread only gets the GIL while the
+    worker is inside step; the worker steps until the main thread has made its calls."""
+    import sys
+    import threading
+    import time
+
+    e = usc.make("CarGoal2", max_episode_steps=1000000)
+    e.reset(seed=0)
+    started, checked = threading.Event(), threading.Event()
+
+    def worker():
+        started.set()
+        for _ in range(200000):
+            if checked.is_set():
+                break
+            e.step([0.1, 0.1])
+
+    calls = [lambda: e.step([0.0, 0.0]), lambda: usc.cost_field(e, [[0.0, 0.0]]), e.render]
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(10.0)
+    try:
+        t = threading.Thread(target=worker)
+        t.start()
+        started.wait()
+        errors = []
+        for call in calls:
+            try:
+                call()
+                errors.append(None)
+            except RuntimeError as err:
+                errors.append(str(err))
+            time.sleep(0)
+        checked.set()
+        t.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert all(m is not None and "another thread" in m for m in errors), errors

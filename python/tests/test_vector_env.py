@@ -103,3 +103,49 @@ def test_step_accepts_float32_and_lists():
     vec.reset()
     vec.step(np.zeros((2, 2), dtype=np.float32))
     vec.step([[0, 0], [1, 1]])
+
+
+def test_step_releases_the_gil_and_refuses_a_second_thread():
+    """With a 10 s switch interval a thread holding the GIL keeps it, so the main thread runs while the
+    worker is busy stepping only if VectorEnv.step releases the GIL. The main thread's own step on the
+    same vector env meanwhile is refused (RuntimeError), not a data race."""
+    import sys
+    import threading
+    import time
+
+    vec = usc.VectorEnv("CarGoal2", 64, seed=0, num_threads=1)
+    vec.reset()
+    actions = np.zeros((64, 2))
+    started, checked, done = threading.Event(), threading.Event(), threading.Event()
+
+    def worker():
+        started.set()
+        for _ in range(400):  # until the main thread has seen enough (bounded without a release)
+            if checked.is_set():
+                break
+            vec.step(actions)
+        done.set()
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(10.0)
+    try:
+        t = threading.Thread(target=worker)
+        t.start()
+        started.wait()
+        ran_meanwhile, refused = 0, None
+        while not done.is_set():
+            if refused is None:
+                try:
+                    vec.step(actions)
+                    refused = False
+                except RuntimeError as e:
+                    refused = "another thread" in str(e)
+            ran_meanwhile += 1
+            if ran_meanwhile >= 5:
+                checked.set()
+            time.sleep(0)  # hands the GIL back to the worker when it wants it
+        t.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert ran_meanwhile >= 5
+    assert refused is True
