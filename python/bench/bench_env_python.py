@@ -70,7 +70,7 @@ def main():
     print(f"|---|---:|---:|")
     print(f"| `usc bench env --env {args.env}` (C++, 1 thread) | {cpp:,.0f} | 100 % |")
     print(f"| `Env.step` from Python (1 env) | {py1:,.0f} | {100 * py1 / cpp:.0f} % |")
-    print(f"| `VectorEnv(\"{args.env}\", {args.num_envs}).step` from Python ({threads} threads) | {vec:,.0f} | "
+    print(f"| `VectorEnv(\"{args.env}\", {args.num_envs}).step` from Python ({threads} thread{'s' if threads > 1 else ''}) | {vec:,.0f} | "
           f"{100 * vec / cpp:.0f} % |")
     print(f"Python cost of one Env.step: {overhead_us:.2f} us ({1e6 / py1:.1f} us per step in all, "
           f"{1e6 / cpp:.1f} us in C++)")

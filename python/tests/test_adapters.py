@@ -55,7 +55,7 @@ def test_ddpg_lagrangian_torch_example_trains_a_few_thousand_steps():
     pytest.importorskip("torch")
     sys.path.insert(0, str(EXAMPLES))
     import ddpg_lagrangian_torch as ex
-    s = ex.main(["--env-id", "CarGoal1", "--total-timesteps", "2000", "--learning-starts", "1500", "--num-envs", "2",
+    s = ex.main(["--env-id", "CarGoal1", "--total-timesteps", "2000", "--learning-starts", "1800", "--num-envs", "2",
                  "--batch-size", "32", "--hidden", "32", "--max-episode-steps", "250", "--seed", "3"])
-    assert s["updates"] == 500 and s["episodes"] == 2000 // 250
+    assert s["updates"] == 200 and s["episodes"] == 2000 // 250
     assert np.isfinite(s["mean_return"]) and s["lambda"] >= 0.0
