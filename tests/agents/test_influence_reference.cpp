@@ -4,6 +4,9 @@
 // for both heads, for the in-reference scores and the query form.
 #include <gtest/gtest.h>
 
+#include <ostream>
+#include <string>
+
 #include "agents/nn/influence.h"
 #include "tests/agents/double_reference.h"
 
@@ -70,9 +73,9 @@ TEST_P(InfluenceReference, ScoresMatchExplicitGradientsAndADoubleSolve) {
   }
 }
 
-std::string name(const ::testing::TestParamInfo<Case>& p) {
-  return "M" + std::to_string(p.param.m) + (p.param.head == Head::Tanh ? "Tanh" : "Linear");
-}
+std::string case_name(const Case& c) { return "M" + std::to_string(c.m) + (c.head == Head::Tanh ? "Tanh" : "Linear"); }
+std::string name(const ::testing::TestParamInfo<Case>& p) { return case_name(p.param); }
+void PrintTo(const Case& c, std::ostream* os) { *os << case_name(c); }
 
 INSTANTIATE_TEST_SUITE_P(Pools, InfluenceReference,
                          ::testing::Values(Case{24, Head::Linear}, Case{24, Head::Tanh}, Case{64, Head::Linear},

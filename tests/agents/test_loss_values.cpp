@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
+#include <string>
 
 #include "agents/cost_losses.h"
 #include "tests/agents/double_reference.h"
@@ -211,10 +213,17 @@ TEST_P(UscLossValue, MatchesItsFormula) {
   EXPECT_GT(std::abs(penalty), 0.05 * td_reference(Q, b.y)) << "the penalty must weigh in the total";
 }
 
+std::string usc_case_name(const UscCase& c) {
+  return std::string(c.penalty_batch == 0 ? "WholeBatch" : "SubBatch") + (c.sign > 0 ? "Written" : "Flipped") +
+         (c.log_mean_exp ? "LogMeanExp" : "") + (c.margin > 0.0 ? "Hinged" : "");
+}
+void PrintTo(const UscCase& c, std::ostream* os) { *os << usc_case_name(c); }
+
 INSTANTIATE_TEST_SUITE_P(Variants, UscLossValue,
                          ::testing::Values(UscCase{0, 1.0, false, 0.0}, UscCase{16, 1.0, false, 0.0},
                                            UscCase{16, -1.0, true, 0.0}, UscCase{0, 1.0, true, 0.0},
-                                           UscCase{16, 1.0, true, 0.1}, UscCase{0, -1.0, false, 0.3}));
+                                           UscCase{16, 1.0, true, 0.1}, UscCase{0, -1.0, false, 0.3}),
+                         [](const ::testing::TestParamInfo<UscCase>& p) { return usc_case_name(p.param); });
 
 }  // namespace
 }  // namespace usc
