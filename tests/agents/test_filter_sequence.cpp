@@ -72,10 +72,10 @@ TEST(FilterSequence, ExecutesTheFirstPassingCandidateOfTheEscalatingChunks) {
     if (better_later) { seed = s; first = f; }
   }
   ASSERT_GE(first, 0) << "no seed in 1..499 gives the case";
-  Rng after;
-  const auto c = replay(seed, kPi, kSigma0, kGrowth, kChunk, kMax, &after, -1);
+  const auto c = replay(seed, kPi, kSigma0, kGrowth, kChunk, kMax);
   const int passing_chunk = c[first].chunk;
-  replay(seed, kPi, kSigma0, kGrowth, kChunk, kMax, &after, passing_chunk);   // draws stop with that chunk
+  Rng after;   // the RNG once the passing chunk is drawn, and nothing after it
+  replay(seed, kPi, kSigma0, kGrowth, kChunk, kMax, &after, passing_chunk);
 
   Mlp q = ramp_critic();
   RejectionFilter f;
