@@ -12,7 +12,7 @@
 
 #include "agents/agent.h"
 #include "arrays.h"
-#include "train/run_config.h"
+#include "train/config/run_config.h"
 #include "train/run_setup.h"
 
 namespace usc::py {

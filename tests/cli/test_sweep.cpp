@@ -130,13 +130,13 @@ TEST(SweepCli, AFailingItemIsRecordedAndDoesNotStopTheOthers) {
 
 TEST(SweepCli, AKilledPoolEndsWithTheResultsOfAnUninterruptedOne) {
   const std::string d = scratch_dir("sweep_kill");
-  const std::string grid = write_grid(d, "[CarGoal1]", 1200);
+  const std::string grid = write_grid(d, "[CarGoal1]", 4000);
   ASSERT_EQ(run_usc({"sweep", "plan", grid, "--out", d + "/a"}, d).code, 0);
   ASSERT_EQ(run_usc({"sweep", "plan", grid, "--out", d + "/b"}, d).code, 0);
   ASSERT_EQ(run_usc({"sweep", "run", d + "/a", "--jobs", "2"}, d).code, 0);
   // SIGKILL the pool at a random moment while items run (its workers die with it), then run again.
   std::mt19937 rng(static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
-  const int wait_ms = 300 + static_cast<int>(rng() % 1500);
+  const int wait_ms = 200 + static_cast<int>(rng() % 700);
   {
     fs::create_directories(d + "/kill");
     UscProcess p({"sweep", "run", d + "/b", "--jobs", "2"}, d + "/kill");
