@@ -87,7 +87,7 @@ name: slurm-smoke
 envs: [CarGoal1]
 agents: [sc, usc]
 seeds: [0, 1]
-steps: 6000
+steps: 30000
 set:
   agent.actor_hidden: [16, 16]
   agent.critic_hidden: [16, 16]
@@ -98,7 +98,7 @@ set:
   train.eval_every: 0
   train.eval_episodes: 1
   train.log_every: 250
-  train.checkpoint_every: 500
+  train.checkpoint_every: 1000
 eval: {episodes: 2}
 EOF
 "$USC" sweep plan "$T/grid.yaml" --out "$T/slurm" > /dev/null
@@ -118,19 +118,26 @@ JOB=$("$USC" sweep slurm "$T/slurm" --submit --max-parallel 2 --time 00:10:00 --
 [ -n "$JOB" ] || { echo "slurm_smoke: no job id from usc sweep slurm --submit"; exit 1; }
 echo "slurm_smoke: submitted job $JOB ($N tasks)"
 
-# Kill one task while it runs: its item is left with checkpoints and no result.
+# Kill one task while it runs: its item is left with checkpoints and no result. The kill waits for that
+# item's first checkpoint (not a fixed time), so it lands mid-run however fast the machine is.
+item_id() {  # the manifest's id of array index $1
+  /usr/bin/python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); print(m["items"][int(sys.argv[2])]["id"])' \
+    "$T/slurm/manifest.json" "$1"
+}
 KILLED=""
-for _ in $(seq 300); do
+for _ in $(seq 600); do
   KILLED=$(squeue -h -j "$JOB" -t RUNNING -o '%i' 2>/dev/null | grep '_' | head -1 || true)
-  if [ -n "$KILLED" ]; then
-    sleep 0.5
-    # SIGKILL to the batch process itself (`usc`, exec'd by the script): a crash, no checkpoint on the way out.
-    scancel --batch --signal=KILL "$KILLED" 2>/dev/null || true
-    break
-  fi
+  [ -n "$KILLED" ] && break
   sleep 0.1
 done
 [ -n "$KILLED" ] || { echo "slurm_smoke: never saw a running task to kill"; exit 1; }
+RUN="$T/slurm/runs/$(item_id "${KILLED#*_}")/run"
+for _ in $(seq 600); do
+  [ -n "$(ls "$RUN/checkpoints" 2>/dev/null)" ] && break
+  sleep 0.05
+done
+# SIGKILL to the batch process itself (`usc`, exec'd by the script): a crash, no checkpoint on the way out.
+scancel --batch --signal=KILL "$KILLED" 2>/dev/null || true
 echo "slurm_smoke: killed task $KILLED"
 wait_job "$JOB"
 
