@@ -265,24 +265,38 @@ void check_grid(const Grid& g) {
 
 }  // namespace
 
-std::string layout_png(const Scene& scene, const Extents& box, int size, const std::string& title) {
-  const Canvas canvas(size, size);
-  cairo_t* cr = canvas.cr();
+Frame draw_layout(cairo_t* cr, const Scene& scene, const Extents& box, int size, const std::string& title,
+                  const Underlay* under) {
   const double font = std::clamp(size / 50.0, 8.0, 14.0);
   const double top = title.empty() ? 0.5 * font : 2.4 * font, pad = 0.5 * font;
   const double avail_w = size - 2 * pad, avail_h = size - top - pad;
   const double aspect = (box.ymax - box.ymin) / (box.xmax - box.xmin);
   const double w = std::min(avail_w, avail_h / aspect), h = w * aspect;
   const Frame m = map_frame((size - w) / 2, top + (avail_h - h) / 2, w, h, box);
-  set_rgb(cr, 0.93, 0.93, 0.93);  // the floor
-  cairo_rectangle(cr, m.x0, m.y0, m.w, m.h);
-  cairo_fill(cr);
-  draw_scene(cr, m, scene, true);
+  if (under && under->grid) {
+    const Grid& g = *under->grid;
+    check_grid(g);
+    if (g.box.xmin != box.xmin || g.box.xmax != box.xmax || g.box.ymin != box.ymin || g.box.ymax != box.ymax)
+      throw UscError("png: the map under the scene does not cover the layout's extents");
+    draw_cells(cr, m, g, under->cmap, under->vmin, under->vmax);
+    draw_scene(cr, m, scene, false, under->cmap == Colormap::Diverging);
+  } else {
+    set_rgb(cr, 0.93, 0.93, 0.93);  // the floor
+    cairo_rectangle(cr, m.x0, m.y0, m.w, m.h);
+    cairo_fill(cr);
+    draw_scene(cr, m, scene, true);
+  }
   draw_frame(cr, m, {0.3, 0.3, 0.3});
   if (!title.empty()) {
     set_rgb(cr, 0.05, 0.05, 0.05);
     draw_text(cr, size / 2.0, 1.6 * font, title, font * 1.1, 0.5, true);
   }
+  return m;
+}
+
+std::string layout_png(const Scene& scene, const Extents& box, int size, const std::string& title) {
+  const Canvas canvas(size, size);
+  draw_layout(canvas.cr(), scene, box, size, title);
   return canvas.png();
 }
 

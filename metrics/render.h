@@ -23,6 +23,19 @@ struct HeatmapOptions {
 // A layout: placement square, hazards (every shape), goal, buttons, vases, pillars, gremlins
 // (with their circle), the car. `size` x `size` pixels.
 std::string layout_png(const Scene& scene, const Extents& box, int size, const std::string& title);
+
+// A map drawn under a layout's scene instead of the light floor (video overlays). Its colour range
+// is fixed by the caller so that colours mean the same in every frame; the scene is then drawn in
+// outline, as on the heatmaps. The grid must cover the layout's box.
+struct Underlay {
+  const Grid* grid = nullptr;
+  Colormap cmap = Colormap::Viridis;
+  double vmin = 0.0, vmax = 1.0;
+};
+// What layout_png draws, onto `cr` (a white `size` x `size` picture), optionally over `under`.
+// Returns the map's frame so that a caller can draw in world coordinates on top.
+Frame draw_layout(cairo_t* cr, const Scene& scene, const Extents& box, int size, const std::string& title,
+                  const Underlay* under = nullptr);
 // A heatmap of `g` (infinite cells are drawn grey) with the scene's outlines when `scene` is given.
 std::string heatmap_png(const Grid& g, const Scene* scene, const HeatmapOptions& opt);
 // Ground truth | predicted | difference N(P) - N(T), each with its colour bar, and the metrics.
