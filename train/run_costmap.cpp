@@ -5,9 +5,9 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "metrics/costmap_report.h"
-#include "metrics/predicted_map.h"
 #include "testbed/car/car_env.h"
 #include "testbed/registry.h"
+#include "train/critic_map.h"
 #include "train/evaluate.h"
 #include "train/run_config.h"
 #include "train/run_setup.h"
@@ -19,8 +19,7 @@ nlohmann::json costmap_for_run(const RunCostmapOptions& o) {
   if (!is_car_env(rc.env_id))
     throw UscError("--run " + o.run_dir + ": env " + rc.env_id + " is not a car env; cost maps need CarGoal*, "
                    "CarButton* or a scenario file");
-  if (o.probe != "policy" && o.probe != "mean" && o.probe != "max")
-    throw UscError("--probe: '" + o.probe + "' is not one of policy, mean, max");
+  check_critic_probe(o.probe);
   std::string agent_file;
   auto agent = load_run_agent(o.run_dir, rc, &agent_file);
   auto env = make_env(rc.env_id);
@@ -29,27 +28,15 @@ nlohmann::json costmap_for_run(const RunCostmapOptions& o) {
   const uint64_t seed = o.seed ? *o.seed : episode_seed(static_cast<uint64_t>(rc.train.seed), kTestEpisodes, 0);
   car->reset(seed);
 
-  MapSpec spec = default_map_spec(car->scenario(), o.grid);
-  spec.box = arena_extents(car->scenario());
-  spec.headings = o.headings;
-  if (o.heading) {
-    spec.reduce = HeadingReduce::Fixed;
-    spec.heading = *o.heading;
-  } else {
-    spec.reduce = o.reduce == "max" ? HeadingReduce::Max : HeadingReduce::Mean;
-  }
+  CriticMapOptions co;
+  co.grid = o.grid;
+  co.probe = o.probe;
+  co.heading = o.heading;
+  co.reduce = o.reduce;
+  co.headings = o.headings;
+  const MapSpec spec = critic_map_spec(car->scenario(), co);
   GroundTruthReport rep = write_ground_truth_files(*car, spec, o.out_dir, o.width);
-  Agent* a = agent.get();
-  const BatchCritic critic = [a](const Eigen::MatrixXf& obs, const Eigen::MatrixXf& act, Eigen::VectorXf& out) {
-    out.resize(obs.cols());
-    a->cost_values(obs, act, out);
-  };
-  ActionProbe probe = o.probe == "policy" ? ActionProbe::from_policy([a](const Eigen::MatrixXf& obs, Eigen::MatrixXf& act) {
-                        act.resize(a->act_dim(), obs.cols());
-                        a->policy_actions(obs, act);
-                      })
-                      : o.probe == "max" ? ActionProbe::grid_max() : ActionProbe::grid_mean();
-  const Grid predicted = predicted_cost_map(*car, spec, critic, probe);
+  const Grid predicted = agent_cost_map(*car, *agent, spec, o.probe);
   write_prediction_files(*car, rep, predicted, o.out_dir, rc.agent_name + " Q_C (" + o.probe + " probe)", o.width);
   rep.json["seed"] = seed;
   rep.json["run"] = o.run_dir;
