@@ -9,6 +9,7 @@ PKGS=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  ffmpeg                            # usc video: H.264 MP4 and GIF encoding (PNG frames work without it)
 )
 missing=()
 for p in "${PKGS[@]}"; do
