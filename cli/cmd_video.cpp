@@ -2,6 +2,7 @@
 // [--overlay none|truth|critic] [--fps F] [--size PX] --out FILE.mp4|FILE.gif|DIR/`: one episode of
 // a car level as a video (docs/video.md). Every flag is checked, the env built and the run's agent
 // loaded before the output is created; the video is renamed into place when complete.
+#include <chrono>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -49,9 +50,12 @@ usc::cli::Registrar reg(47, [](CLI::App& app) {
     usc::VideoEpisode episode(o->v);
     usc::VideoWriter writer(target, o->v.size, o->fps);
     usc::install_stop_signal_handlers();  // Ctrl-C: the half-written video is removed
+    const auto t0 = std::chrono::steady_clock::now();
     const usc::VideoSummary s = episode.play([&writer](const usc::VideoFrame& f, const usc::VideoStep&) { writer.add(f); });
     writer.commit();
-    const double fps = s.seconds > 0 ? s.frames / s.seconds : 0.0;
+    // Frames per second of the whole job: the episode, drawing, and encoding up to the finished file.
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double fps = seconds > 0 ? s.frames / seconds : 0.0;
     std::printf("wrote %s%s: %d frames (the reset frame + %d steps), %s seed %llu, policy %s, overlay %s: "
                 "return %.3f, cost %.6g, %d costly steps; %.1f frames/s\n",
                 target.path.c_str(), target.format == usc::VideoFormat::PngFrames ? "/" : "", s.frames, s.steps,
@@ -64,7 +68,7 @@ usc::cli::Registrar reg(47, [](CLI::App& app) {
                                          {"agent_file", s.agent_file}, {"size", o->v.size}, {"fps", o->fps},
                                          {"return", s.episode_return}, {"cost", s.episode_cost},
                                          {"costly_steps", s.costly_steps}, {"episode_ended", s.episode_ended},
-                                         {"overlay_maps", s.overlay_maps}, {"seconds", s.seconds},
+                                         {"overlay_maps", s.overlay_maps}, {"seconds", seconds},
                                          {"overlay_seconds", s.overlay_seconds}, {"frames_per_second", fps}}
                                  .dump().c_str());
   });

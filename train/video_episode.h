@@ -28,7 +28,7 @@ struct VideoOptions {
   std::string overlay = "none";     // none | truth | critic (critic needs run_dir)
   int size = 480;                   // frame side in pixels
   int grid = 128;                   // overlay map cells per side
-  int critic_every = 10;            // frames between recomputations of the critic map (>= 1)
+  int critic_every = 25;            // frames between recomputations of the critic map (>= 1): 1 s at 25 fps
 };
 
 struct VideoStep {

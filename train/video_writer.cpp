@@ -34,8 +34,11 @@ std::vector<std::string> ffmpeg_args(VideoFormat f, int size, int fps, const std
     a.insert(a.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "23", "-pix_fmt", "yuv420p",
                        "-movflags", "+faststart", "-f", "mp4", out});
   } else {
-    // One palette for the whole clip, computed from every frame, then applied with dithering.
-    a.insert(a.end(), {"-filter_complex", "[0:v]split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse",
+    // One palette for the whole clip, from the reset frame (it holds every colour of the scene
+    // and the overlay's map), applied with dithering. A palette from all frames would make ffmpeg
+    // hold every frame in memory until the last one (about 0.9 GB for 1000 frames at 480 px).
+    a.insert(a.end(), {"-filter_complex",
+                       "[0:v]split[a][b];[a]trim=end_frame=1,palettegen=stats_mode=full[p];[b][p]paletteuse=diff_mode=rectangle",
                        "-loop", "0", "-f", "gif", out});
   }
   return a;
