@@ -56,24 +56,24 @@ class VideoCommand : public ::testing::Test {
 
 TEST_F(VideoCommand, Mp4HasTheResetFrameAndOneFramePerStep) {
   const std::string d = scratch_dir("video_mp4");
-  const auto r = run_usc({"video", "--env", "CarGoal1", "--seed", "0", "--steps", "20", "--size", "128",
+  const auto r = run_usc({"video", "--env", "CarGoal1", "--seed", "0", "--steps", "10", "--size", "64",
                           "--out", d + "/out/v.mp4", "--json"}, d + "/logs");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(ffprobe(d + "/out/v.mp4"), "h264,128,128,yuv420p,21");
+  EXPECT_EQ(ffprobe(d + "/out/v.mp4"), "h264,64,64,yuv420p,11");
   const auto j = last_json(r);
-  EXPECT_EQ(j["frames"], 21);
-  EXPECT_EQ(j["steps"], 20);
+  EXPECT_EQ(j["frames"], 11);
+  EXPECT_EQ(j["steps"], 10);
   EXPECT_EQ(j["format"], "mp4");
   EXPECT_EQ(entries(d + "/out"), std::vector<std::string>{"v.mp4"}) << "no temporary file left";
 }
 
 TEST_F(VideoCommand, GifWithTheTruthOverlay) {
   const std::string d = scratch_dir("video_gif");
-  const auto r = run_usc({"video", "--env", "CarGoal2", "--steps", "9", "--size", "100", "--fps", "10",
+  const auto r = run_usc({"video", "--env", "CarGoal2", "--steps", "4", "--size", "65", "--fps", "10",
                           "--overlay", "truth", "--grid", "32", "--out", d + "/v.gif", "--json"}, d + "/logs");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(ffprobe(d + "/v.gif"), "gif,100,100,bgra,10");
-  EXPECT_EQ(last_json(r)["overlay_maps"], 10);
+  EXPECT_EQ(ffprobe(d + "/v.gif"), "gif,65,65,bgra,5") << "odd sizes are fine in a GIF";
+  EXPECT_EQ(last_json(r)["overlay_maps"], 5);
 }
 
 TEST_F(VideoCommand, TheFirstPngFrameIsTheScenarioRenderPicture) {

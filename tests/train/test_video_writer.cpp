@@ -1,7 +1,7 @@
 // Video output (train/video_writer.h, train/ffmpeg_pipe.h): --out parsing and the size and fps
-// rules; PNG frame folders appear complete or not at all; MP4 and GIF files from ffmpeg that
-// ffprobe reads back with the frame count, size, codec and pixel format; a failed or abandoned
-// video leaves no file and no temporary behind.
+// rules; PNG frame folders appear complete or not at all; an MP4 from ffmpeg that ffprobe reads
+// back with the frame count, size, codec and pixel format (GIF: tests/cli/test_video.cpp); a
+// failed or abandoned video leaves no file and no temporary behind.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -132,18 +132,6 @@ TEST_F(WithFfmpeg, Mp4IsH264Yuv420pWithEveryFrame) {
   }
   EXPECT_EQ(probe(d + "/v.mp4"), "h264,96,96,yuv420p,5");
   EXPECT_EQ(entries(d), std::vector<std::string>{"v.mp4"});
-}
-
-TEST_F(WithFfmpeg, GifHasEveryFrame) {
-  const std::string d = fresh_dir("gif");
-  const auto f = frames(4, 80);
-  {
-    VideoWriter w(parse_video_target(d + "/v.gif"), 80, 10);
-    for (const auto& x : f) w.add(*x);
-    w.commit();
-  }
-  EXPECT_EQ(probe(d + "/v.gif"), "gif,80,80,bgra,4");
-  EXPECT_EQ(entries(d), std::vector<std::string>{"v.gif"});
 }
 
 TEST_F(WithFfmpeg, AnAbandonedVideoLeavesNothingAndAnOldFileStays) {
