@@ -64,6 +64,7 @@ VideoEpisode::VideoEpisode(const VideoOptions& o) : o_(o) {
   } else {
     seed_ = o.seed ? *o.seed : 0;
   }
+  episode_limit_ = max_steps_;
   if (o.steps) max_steps_ = std::min(max_steps_, *o.steps);
   // The overlay's own checks (grid, every) run now, before anything is written.
   VideoOverlay check(overlay, *car_, agent_.get(), o.grid, o.critic_every);
@@ -129,7 +130,7 @@ VideoSummary VideoEpisode::play(const FrameSink& sink) {
   s.steps = st.step;
   s.episode_return = st.episode_return;
   s.episode_cost = st.episode_cost;
-  s.episode_ended = s.episode_ended || s.steps == env_->spec().max_episode_steps;
+  s.episode_ended = s.episode_ended || s.steps == episode_limit_;
   s.seconds = since(t0);
   return s;
 }

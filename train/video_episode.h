@@ -45,7 +45,7 @@ struct VideoSummary {
   uint64_t seed = 0;
   int steps = 0, frames = 0, costly_steps = 0, overlay_maps = 0;
   double episode_return = 0.0, episode_cost = 0.0;
-  bool episode_ended = false;       // terminated or truncated (false when --steps stopped it first)
+  bool episode_ended = false;       // terminated, truncated or at the run's episode length (false when --steps stopped it first)
   double seconds = 0.0;             // the whole loop: env, policy, maps, drawing and the sink
   double overlay_seconds = 0.0;     // of which computing overlay maps
 };
@@ -76,7 +76,8 @@ class VideoEpisode {
   CarEnv* car_ = nullptr;
   std::unique_ptr<Agent> agent_;
   uint64_t seed_ = 0;
-  int max_steps_ = 0;
+  int episode_limit_ = 0;  // the env's episode length, or the run's train.max_episode_steps
+  int max_steps_ = 0;      // that, or --steps when smaller
 };
 
 }  // namespace usc

@@ -101,6 +101,7 @@ TEST_F(VideoCommand, ATrainedRunDrivesWithItsCriticUnderTheScene) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = last_json(r);
   EXPECT_EQ(j["steps"], 60) << "the run's train.max_episode_steps ends the episode";
+  EXPECT_EQ(j["episode_ended"], true);
   EXPECT_EQ(j["frames"], 61);
   EXPECT_EQ(j["overlay_maps"], 13);  // frames 0, 5, ..., 60
   EXPECT_EQ(j["policy"], "run");
