@@ -10,6 +10,7 @@ PKGS=(
   libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
+  ffmpeg                            # usc video: H.264 MP4 and GIF encoding (PNG frames work without it)
 )
 missing=()
 for p in "${PKGS[@]}"; do
