@@ -57,6 +57,10 @@ ActorCriticAgent::ActorCriticAgent(const AgentConfig& config, uint64_t seed) : c
   lc.d_delay = cfg_.lambda_d_delay;
   lagrange_.init(lc);
   obs_stats_.init(O);
+  unit_stats_.init(O);
+  obs_mean_.setZero(O);
+  obs_inv_std_.setOnes(O);
+  obs_clip_ = static_cast<float>(cfg_.obs_clip);
 
   replay_.prepare_batch(batch_, B);
   actor_.prepare(actor_w_, B);
@@ -76,16 +80,42 @@ ActorCriticAgent::ActorCriticAgent(const AgentConfig& config, uint64_t seed) : c
       ref_idx_.resize(cfg_.usc_reference_size);
     }
   }
-  if (cfg_.algo == Algo::USC) refiner_.prepare(qc_, cfg_, usc_pool_size(cfg_));
+  if (cfg_.algo == Algo::USC) {
+    refiner_.prepare(qc_, cfg_, usc_refine_pool_columns(cfg_));
+    if (cfg_.usc_refine_pool == "replay") {
+      replay_.prepare_batch(refine_batch_, cfg_.usc_refine_pool_size);
+      refine_inputs_.setZero(O + M, cfg_.usc_refine_pool_size);
+      refine_idx_.resize(cfg_.usc_refine_pool_size);
+    }
+  }
   actor_.prepare(act_w_, 1);
   filter_.prepare(qc_, O, M, cfg_.csc_candidate_chunk);
   pi_.setZero(M);
   first_.setZero(M);
 }
 
+void ActorCriticAgent::refresh_obs_scale() {
+  if (!cfg_.obs_normalize) return;
+  for (int r = 0; r < cfg_.obs_dim; ++r) {
+    obs_mean_(r) = static_cast<float>(obs_stats_.n > 0 ? obs_stats_.mean(r) : 0.0);
+    obs_inv_std_(r) = static_cast<float>(1.0 / obs_stats_.std(r));
+  }
+}
+
+void ActorCriticAgent::normalise_obs(Eigen::Ref<Eigen::MatrixXf> obs) const {
+  if (!cfg_.obs_normalize) return;
+  obs = ((obs.colwise() - obs_mean_).array().colwise() * obs_inv_std_.array())
+            .max(-obs_clip_)
+            .min(obs_clip_)
+            .matrix();
+}
+
 void ActorCriticAgent::act(const float* obs, bool explore, float* action) {
   const int M = cfg_.act_dim;
   act_w_.input().col(0) = Eigen::Map<const Eigen::VectorXf>(obs, cfg_.obs_dim);
+  refresh_obs_scale();
+  normalise_obs(act_w_.input().col(0));
+  obs = act_w_.input().col(0).data();   // what the networks see, also for CSC's filter
   actor_.forward(act_w_);
   pi_ = act_w_.output().col(0);
   if (!explore) {
@@ -131,8 +161,12 @@ UpdateStats ActorCriticAgent::update() {
   const int B = cfg_.batch;
   if (replay_.size() < B) throw UscError("agent update: replay holds fewer transitions than one batch");
   UpdateStats st;
-  st.mean_u = st.penalty_term = st.refine_deviation = st.refine_gap_before = st.refine_gap_after = kNaN;
+  st.mean_u = st.penalty_term = st.refine_deviation = st.refine_gap_before = st.refine_gap_after = st.refine_halvings = kNaN;
   replay_.sample(rng_, batch_);
+  refresh_obs_scale();
+  normalise_obs(batch_.obs);
+  normalise_obs(batch_.next_obs);
+  const RunningStats& joint_stats = cfg_.obs_normalize ? unit_stats_ : obs_stats_;
   const float lam = static_cast<float>(lambda());
   const float clip = static_cast<float>(cfg_.max_grad_norm);
 
@@ -176,6 +210,7 @@ UpdateStats ActorCriticAgent::update() {
       if (cfg_.usc_reference == "replay") {
         for (auto& i : ref_idx_) i = static_cast<int>(rng_.below(static_cast<uint64_t>(replay_.size())));
         replay_.gather(ref_idx_.data(), static_cast<int>(ref_idx_.size()), ref_batch_);
+        normalise_obs(ref_batch_.obs);
         ref_inputs_.topRows(cfg_.obs_dim) = ref_batch_.obs;
         ref_inputs_.bottomRows(cfg_.act_dim) = ref_batch_.act;
         ref = &ref_inputs_;
@@ -187,8 +222,18 @@ UpdateStats ActorCriticAgent::update() {
   }
   clip_grad_norm(qc_, clip);
   qc_opt_.step(qc_.params(), qc_.grads());
-  if (cfg_.algo == Algo::USC)
-    refiner_.run(qc_, refine_opt_, qc_w_.input().leftCols(usc_.pool()), usc_.detached().u, obs_stats_, st);
+  if (cfg_.algo == Algo::USC) {
+    if (cfg_.usc_refine_pool == "replay") {
+      for (auto& i : refine_idx_) i = static_cast<int>(rng_.below(static_cast<uint64_t>(replay_.size())));
+      replay_.gather(refine_idx_.data(), static_cast<int>(refine_idx_.size()), refine_batch_);
+      normalise_obs(refine_batch_.obs);
+      refine_inputs_.topRows(cfg_.obs_dim) = refine_batch_.obs;
+      refine_inputs_.bottomRows(cfg_.act_dim) = refine_batch_.act;
+      refiner_.run_replay(qc_, refine_opt_, qc_w_.input().leftCols(usc_.pool()), refine_inputs_, joint_stats, st);
+    } else {
+      refiner_.run(qc_, refine_opt_, qc_w_.input().leftCols(usc_.pool()), usc_.detached().u, joint_stats, st);
+    }
+  }
 
   // Actor (the critics after their steps; pi(S) from the forward above, actor unchanged since).
   actor_.zero_grads();
@@ -212,6 +257,8 @@ void ActorCriticAgent::evaluate_critic(const Mlp& q, const Eigen::MatrixXf& obs,
   MlpWork w;
   q.prepare(w, static_cast<int>(obs.cols()));
   critic_input(w, obs, act);
+  refresh_obs_scale();
+  normalise_obs(w.input().topRows(cfg_.obs_dim));
   q.forward(w);
   out = w.output().row(0).transpose();
 }
@@ -229,6 +276,8 @@ void ActorCriticAgent::policy_actions(const Eigen::MatrixXf& obs, Eigen::MatrixX
   MlpWork w;
   actor_.prepare(w, static_cast<int>(obs.cols()));
   w.input() = obs;
+  refresh_obs_scale();
+  normalise_obs(w.input());
   actor_.forward(w);
   act = w.output();
 }

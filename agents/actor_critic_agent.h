@@ -58,6 +58,9 @@ class ActorCriticAgent final : public Agent {
  private:
   bool uses_lambda() const { return cfg_.algo != Algo::DDPG; }
   void critic_input(MlpWork& w, const Eigen::MatrixXf& S, const Eigen::MatrixXf& A);
+  // agent.obs_normalize: (s - mean) / std clipped, in place, with the running statistics of now.
+  void refresh_obs_scale();
+  void normalise_obs(Eigen::Ref<Eigen::MatrixXf> obs) const;
   void evaluate_critic(const Mlp& q, const Eigen::MatrixXf& obs, const Eigen::MatrixXf& act, Eigen::VectorXf& out);
 
   AgentConfig cfg_;
@@ -68,14 +71,17 @@ class ActorCriticAgent final : public Agent {
   ActionNoise noise_;
   Lagrange lagrange_;
   RunningStats obs_stats_;
+  RunningStats unit_stats_;                   // n = 0: mean 0, std 1 (refinement's space when obs are normalised)
+  Eigen::VectorXf obs_mean_, obs_inv_std_;    // refresh_obs_scale(): obs_stats_ in float
+  float obs_clip_ = 10.0f;
   int64_t updates_ = 0, activations_ = 0, fallbacks_ = 0;
 
   // Update workspaces (sized once in the constructor).
-  Batch batch_, ref_batch_;
+  Batch batch_, ref_batch_, refine_batch_;   // refine_batch_: refinement's replay pool
   MlpWork actor_w_, actor_targ_w_, qr_w_, qc_w_, targ_w_, pi_q_w_;
   Eigen::RowVectorXf y_r_, y_c_;
-  Eigen::MatrixXf ref_inputs_;
-  std::vector<int> ref_idx_;
+  Eigen::MatrixXf ref_inputs_, refine_inputs_;
+  std::vector<int> ref_idx_, refine_idx_;
   CscLoss csc_;
   UscLoss usc_;
   Refiner refiner_;

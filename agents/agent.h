@@ -31,6 +31,7 @@ struct UpdateStats {
   int refined = 0;                     // usc: samples refined in this update
   double refine_gap_before = 0.0;      // usc: mean |target - Q_C| over the refined samples, before
   double refine_gap_after = 0.0;       //      and after the refinement step
+  double refine_halvings = 0.0;        // usc: trust-region halvings of the step (0 = the whole step kept)
 };
 
 class Agent {

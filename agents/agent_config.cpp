@@ -47,6 +47,8 @@ std::vector<Setting> describe(AgentConfig& c) {
       setting("lr_actor", &c.lr_actor, 0, 1, "actor Adam learning rate"),
       setting("lr_critic", &c.lr_critic, 0, 1, "Q_R and Q_C Adam learning rate"),
       setting("max_grad_norm", &c.max_grad_norm, 0, kInf, "gradient norm clip per network (0 = off)"),
+      setting("obs_normalize", &c.obs_normalize, "normalise observations by their running mean and std"),
+      setting("obs_clip", &c.obs_clip, 1e-6, kInf, "clip of the normalised observations"),
       setting("last_layer_init", &c.last_layer_init, 0, 1, "head weights ~ U(-x, x)"),
       setting("gamma", &c.gamma, 0, 1, "reward discount"),
       setting("gamma_cost", &c.gamma_cost, 0, 1, "cost discount"),
@@ -97,10 +99,14 @@ std::vector<Setting> describe(AgentConfig& c) {
       setting("usc.z_eps", &c.usc_z_eps, 0, kInf, "z-score epsilon"),
       setting("usc.reference", &c.usc_reference, {"batch", "replay"}, "influence reference set"),
       setting("usc.reference_size", &c.usc_reference_size, 1, 65536, "M for the replay reference"),
+      setting("usc.refine_pool", &c.usc_refine_pool, {"replay", "batch"}, "refinement pool"),
+      setting("usc.refine_pool_size", &c.usc_refine_pool_size, 1, 65536, "replay sample of the refinement pool"),
       setting("usc.refine_n", &c.usc_refine_n, 0, 65536, "refined samples per update"),
       setting("usc.refine_k", &c.usc_refine_k, 1, 1024, "confident neighbours"),
       setting("usc.refine_beta", &c.usc_refine_beta, 0, kInf, "trust-region weight"),
       setting("usc.refine_rho", &c.usc_refine_rho, 0, kInf, "trust-region deviation bound"),
+      setting("usc.refine_rho_scale", &c.usc_refine_rho_scale, {"critic", "absolute"},
+              "rho times the pool's variance of Q_C, or as it is"),
       setting("usc.refine_backtracks", &c.usc_refine_backtracks, 0, 64, "max step halvings"),
       setting("usc.refine_steps", &c.usc_refine_steps, 1, 100, "Adam steps per refinement"),
       setting("usc.refine_lr", &c.usc_refine_lr, 0, 1, "refinement Adam rate"),
@@ -122,6 +128,10 @@ int usc_pool_size(const AgentConfig& c) {
   return c.usc_penalty_batch <= 0 || c.usc_penalty_batch >= c.batch ? c.batch : c.usc_penalty_batch;
 }
 
+int usc_refine_pool_columns(const AgentConfig& c) {
+  return c.usc_refine_pool == "batch" ? usc_pool_size(c) : c.usc_refine_pool_size;
+}
+
 void validate(const AgentConfig& c) {
   // Every field within its range and choices (a struct filled in code bypasses set_field).
   AgentConfig copy = c;
@@ -130,8 +140,9 @@ void validate(const AgentConfig& c) {
   if (c.batch > c.replay_capacity) throw UscError("batch: larger than replay_capacity");
   if (c.usc_penalty_sign != 1.0 && c.usc_penalty_sign != -1.0)
     throw UscError("usc.penalty_sign: must be 1 or -1");
-  const int pool = usc_pool_size(c);
-  if (c.algo == Algo::USC && c.usc_refine_n > pool) throw UscError("usc.refine_n: larger than the penalty sub-batch");
+  if (c.algo == Algo::USC && c.usc_refine_n > usc_refine_pool_columns(c))
+    throw UscError(c.usc_refine_pool == "batch" ? "usc.refine_n: larger than the penalty sub-batch"
+                                                : "usc.refine_n: larger than usc.refine_pool_size");
   if (c.lambda_init > c.lambda_max) throw UscError("lambda.init: larger than lambda.max");
 }
 

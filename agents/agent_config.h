@@ -23,6 +23,10 @@ struct AgentConfig {
   double lr_actor = 1e-3;
   double lr_critic = 1e-3;         // Q_R and Q_C
   double max_grad_norm = 40.0;     // per-network global norm clip (OmniSafe); 0 = off
+  // Observation normalisation (OmniSafe's obs_normalize): every network sees (s - mean) / std, clipped
+  // to +-obs_clip, with the running mean and std of every stored observation at the time of use.
+  bool obs_normalize = false;
+  double obs_clip = 10.0;
   double last_layer_init = 3e-3;   // head weights ~ U(-x, x) (ADVICE / DDPG paper)
 
   double gamma = 0.99;
@@ -86,13 +90,19 @@ struct AgentConfig {
   double usc_z_eps = 1e-6;          // z = (Q - mu) / (sigma + eps), mu and sigma detached
   std::string usc_reference = "batch";  // batch: in-reference u on the batch; replay: query form
   int usc_reference_size = 512;     // M when usc_reference = replay
-  // Refinement (usc only, reference E3).
-  int usc_refine_n = 8;             // top-n uncertain samples of the penalty sub-batch (12.5%)
+  // Refinement (usc only, reference E3; docs/agents.md "usc").
+  // Pool: replay = a fresh replay sample of refine_pool_size each update, its u by the query form against
+  // the penalty sub-batch on the stepped critic; batch = the penalty sub-batch itself with its pre-step u.
+  std::string usc_refine_pool = "replay";
+  int usc_refine_pool_size = 256;  // 4x the penalty sub-batch: 27 % slower than batch, 1024 is 65 % (docs/agents.md)
+  int usc_refine_n = 8;             // top-n uncertain samples of the pool
   int usc_refine_k = 5;             // nearest confident neighbours
   double usc_refine_beta = 1.0;     // function-space trust-region weight
-  double usc_refine_rho = 1e-3;     // backtrack until mean (Q - Q_prev)^2 <= rho
+  // Backtrack until mean (Q - Q_prev)^2 <= rho, times the pool's variance of Q_prev when the scale is critic.
+  double usc_refine_rho = 0.01;
+  std::string usc_refine_rho_scale = "critic";   // critic | absolute
   int usc_refine_backtracks = 5;    // at most this many halvings
-  int usc_refine_steps = 1;         // Adam steps per refinement (the beta term acts from the 2nd)
+  int usc_refine_steps = 3;         // Adam steps per refinement (the beta term acts from the 2nd)
   double usc_refine_lr = 1e-3;      // Adam rate of the refinement step (its own moments)
 };
 
@@ -108,5 +118,7 @@ std::string get_field(AgentConfig& config, const std::string& key);
 void validate(const AgentConfig& config);
 // USC's penalty sub-batch size P = min(usc_penalty_batch, batch) (0: the whole batch).
 int usc_pool_size(const AgentConfig& config);
+// Columns of refinement's pool: the replay sample, or the penalty sub-batch (usc.refine_pool = batch).
+int usc_refine_pool_columns(const AgentConfig& config);
 
 }  // namespace usc

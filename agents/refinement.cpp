@@ -35,9 +35,14 @@ void Refiner::prepare(const Mlp& q, const AgentConfig& cfg, int batch) {
   k_ = cfg.usc_refine_k;
   beta_ = cfg.usc_refine_beta;
   rho_ = cfg.usc_refine_rho;
+  rho_relative_ = cfg.usc_refine_rho_scale == "critic";
+  kappa_ = cfg.usc_kappa;
   backtracks_ = cfg.usc_refine_backtracks;
   steps_ = cfg.usc_refine_steps;
   q.prepare(pool_, batch);
+  const int trust_cols = cfg.usc_refine_pool == "replay" ? usc_pool_size(cfg) : batch;
+  q.prepare(trust_, trust_cols);
+  q_prev_t_.setZero(trust_cols);
   q.prepare(sub_, std::max(1, n_));
   q_prev_.setZero(batch);
   y_.setZero(std::max(1, n_));
@@ -54,22 +59,53 @@ void Refiner::prepare(const Mlp& q, const AgentConfig& cfg, int batch) {
   nn_i_.resize(k_);
   mean_f_.setZero(obs_dim_);
   inv_std_f_.setOnes(obs_dim_);
+  if (cfg.usc_refine_pool == "replay") {
+    q.prepare(kw_, usc_pool_size(cfg));
+    u_.setZero(batch);
+  }
 }
 
-double Refiner::mean_deviation(const Mlp& q, const ConstMatRef& X) {
+void Refiner::run_replay(Mlp& q, Adam& opt, const ConstMatRef& K_inputs, const ConstMatRef& X,
+                         const RunningStats& obs_stats, UpdateStats& stats) {
+  // Unit-upstream passes of both sets on the critic as it is after its TD step.
+  kw_.input() = K_inputs;
+  q.forward(kw_);
+  kw_.output_grad().setOnes();
+  q.backprop(kw_, false);
+  inf_.build(q, kw_, kw_.cols, kappa_);
   pool_.input() = X;
   q.forward(pool_);
-  return static_cast<double>((pool_.output().row(0) - q_prev_).squaredNorm()) / X.cols();
+  pool_.output_grad().setOnes();
+  q.backprop(pool_, false);
+  inf_.query(q, kw_, pool_, static_cast<int>(X.cols()), u_);
+  if (n_ <= 0) { stats.refined = 0; return; }
+  q_prev_ = pool_.output().row(0);   // the forward above: Q_prev of the pool
+  // The trust region holds the critic on the penalty sub-batch (i.i.d. training samples): a pass over
+  // the whole pool per backtracking step would cost more than the update itself.
+  refine(q, opt, X, u_, K_inputs, obs_stats, stats);
+}
+
+double Refiner::mean_deviation(const Mlp& q) {
+  q.forward(trust_);   // its input is the trust set since refine() set it
+  return static_cast<double>((trust_.output().row(0) - q_prev_t_).squaredNorm()) / trust_.cols;
 }
 
 void Refiner::run(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf& u,
                   const RunningStats& obs_stats, UpdateStats& stats) {
-  const int B = static_cast<int>(X.cols());
   if (n_ <= 0) { stats.refined = 0; return; }
   pool_.input() = X;
   q.forward(pool_);
   q_prev_ = pool_.output().row(0);
+  refine(q, opt, X, u, X, obs_stats, stats);
+}
+
+void Refiner::refine(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf& u, const ConstMatRef& T,
+                     const RunningStats& obs_stats, UpdateStats& stats) {
+  const int B = static_cast<int>(X.cols());
   theta_prev_ = q.params();
+  trust_.input() = T;
+  q.forward(trust_);
+  q_prev_t_ = trust_.output().row(0);
 
   // Top-n by u (ties by index, deterministic) and the confident set below the median.
   std::iota(order_.begin(), order_.end(), 0);
@@ -128,19 +164,27 @@ void Refiner::run(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf
   for (int step = 0; step < steps_; ++step) {
     q.zero_grads();
     const bool trust = step > 0 && beta_ > 0.0;   // its gradient is zero at theta_prev
-    if (trust) pool_.input() = X;
-    refinement_loss(q, sub_, y_, trust ? &pool_ : nullptr, &q_prev_, beta_, true);
+    refinement_loss(q, sub_, y_, trust ? &trust_ : nullptr, &q_prev_t_, beta_, true);
     opt.step(q.params(), q.grads());
   }
 
-  double dev = mean_deviation(q, X);
+  // The bound; with the critic scale it is relative to the spread of Q_prev over the trust set (a floor
+  // keeps a constant critic from getting a zero region).
+  double rho = rho_;
+  if (rho_relative_) {
+    const double m = static_cast<double>(q_prev_t_.mean());
+    const double var = static_cast<double>((q_prev_t_.array() - static_cast<float>(m)).square().mean());
+    rho = rho_ * std::max(var, 1e-6);
+  }
+  rho_used_ = rho;
+  double dev = mean_deviation(q);
   int halvings = 0;
-  while (dev > rho_ && halvings < backtracks_) {
+  while (dev > rho && halvings < backtracks_) {
     q.params() = theta_prev_ + 0.5f * (q.params() - theta_prev_);
-    dev = mean_deviation(q, X);
+    dev = mean_deviation(q);
     ++halvings;
   }
-  if (dev > rho_) {   // no admissible step: keep the previous critic
+  if (dev > rho) {   // no admissible step: keep the previous critic
     q.params() = theta_prev_;
     dev = 0.0;
     stats.refined = 0;
@@ -148,6 +192,7 @@ void Refiner::run(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf
     stats.refined = n_;
   }
   q.forward(sub_);
+  stats.refine_halvings = halvings;
   stats.refine_deviation = dev;
   stats.refine_gap_before = gap_before / n_;
   stats.refine_gap_after = static_cast<double>((sub_.output().row(0) - y_).cwiseAbs().sum()) / n_;

@@ -19,6 +19,35 @@ void LogInterval::add_update(const UpdateStatValues& v) {
   ++updates;
 }
 
+void to_json(nlohmann::json& j, const LogInterval& iv) {
+  j = {{"start_step", iv.start_step}, {"start_time", iv.start_time}, {"episodes", iv.episodes}, {"ret", iv.ret},
+       {"cost", iv.cost},           {"len", iv.len},               {"stat_sum", iv.stat_sum},  {"stat_n", iv.stat_n},
+       {"updates", iv.updates}};
+}
+
+namespace {
+template <typename T>
+void stat_array_from_json(const nlohmann::json& j, std::array<T, kUpdateStatCount>& a) {
+  if (!j.is_array() || j.size() > a.size())
+    throw nlohmann::json::type_error::create(302, "stat arrays: an array of at most " +
+                                                      std::to_string(a.size()) + " numbers expected", &j);
+  a.fill(T{});
+  for (size_t i = 0; i < j.size(); ++i) a[i] = j[i].get<T>();
+}
+}  // namespace
+
+void from_json(const nlohmann::json& j, LogInterval& iv) {
+  j.at("start_step").get_to(iv.start_step);
+  j.at("start_time").get_to(iv.start_time);
+  j.at("episodes").get_to(iv.episodes);
+  j.at("ret").get_to(iv.ret);
+  j.at("cost").get_to(iv.cost);
+  j.at("len").get_to(iv.len);
+  stat_array_from_json(j.at("stat_sum"), iv.stat_sum);
+  stat_array_from_json(j.at("stat_n"), iv.stat_n);
+  j.at("updates").get_to(iv.updates);
+}
+
 double steps_per_s(const LogInterval& iv, const IntervalEnd& end) {
   const double dt = end.now - iv.start_time;
   const int64_t dsteps = end.steps - iv.start_step;

@@ -27,8 +27,10 @@ struct LogInterval {
   void add_episode(const EpisodeFigures& e);
   void add_update(const UpdateStatValues& v);     // non-finite values are skipped
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LogInterval, start_step, start_time, episodes, ret, cost, len, stat_sum, stat_n,
-                                   updates)
+// By hand rather than by the nlohmann macro: a checkpoint of a build with fewer update statistics has
+// shorter stat arrays, and the fields it lacks start from nothing (sum 0, count 0).
+void to_json(nlohmann::json& j, const LogInterval& iv);
+void from_json(const nlohmann::json& j, LogInterval& iv);
 
 // The loop's figures when an interval ends.
 struct IntervalEnd {

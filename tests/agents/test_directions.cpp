@@ -132,7 +132,7 @@ TEST(Refinement, MovesUncertainSamplesTowardConfidentNeighboursWithinTheTrustReg
   ref.run(q, opt, X, u, stats, st);
   EXPECT_EQ(st.refined, 8);
   EXPECT_LT(st.refine_gap_after, st.refine_gap_before);
-  EXPECT_LE(st.refine_deviation, cfg.usc_refine_rho);
+  EXPECT_LE(st.refine_deviation, ref.rho_used());
   // The refined set is the top-8 by u.
   std::vector<int> idx(B);
   for (int i = 0; i < B; ++i) idx[i] = i;

@@ -135,19 +135,26 @@ struct AgentCase {
   int hidden;
   const char* reference;
   const char* noise;
+  const char* refine_pool = "replay";
+  bool obs_normalize = false;
 };
 
 TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
   const AgentCase cases[] = {{Algo::DDPG, 64, "batch", "gaussian"}, {Algo::SC, 64, "batch", "ou"},
                              {Algo::CSC, 64, "batch", "gaussian"},  {Algo::USC_NR, 64, "batch", "gaussian"},
                              {Algo::USC, 64, "batch", "gaussian"},  {Algo::USC, 64, "replay", "gaussian"},
-                             {Algo::SC, 256, "batch", "gaussian"},  {Algo::USC, 256, "batch", "gaussian"}};
+                             {Algo::SC, 256, "batch", "gaussian"},  {Algo::USC, 256, "batch", "gaussian"},
+                             {Algo::USC, 64, "batch", "gaussian", "batch"},
+                             {Algo::CSC, 64, "batch", "gaussian", "replay", true},
+                             {Algo::USC, 64, "replay", "gaussian", "replay", true}};
   for (const auto& k : cases) {
     AgentConfig cfg;   // the production shape: obs 72, act 2, batch 256
     cfg.algo = k.algo;
     cfg.actor_hidden = cfg.critic_hidden = {k.hidden, k.hidden};
     cfg.usc_reference = k.reference;
     cfg.noise = k.noise;
+    cfg.usc_refine_pool = k.refine_pool;
+    cfg.obs_normalize = k.obs_normalize;
     cfg.replay_capacity = 2000;
     cfg.csc_epsilon_rule = "fixed";
     cfg.csc_epsilon = -1.0;   // the filter always runs to its fallback: the longest act() path
@@ -171,7 +178,8 @@ TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
       agent.update();
       agent.end_episode(3.0);
     }
-    EXPECT_EQ(c.count(), 0) << to_string(k.algo) << " hidden " << k.hidden << " reference " << k.reference;
+    EXPECT_EQ(c.count(), 0) << to_string(k.algo) << " hidden " << k.hidden << " reference " << k.reference
+                             << " refine pool " << k.refine_pool << " obs_normalize " << k.obs_normalize;
   }
 }
 

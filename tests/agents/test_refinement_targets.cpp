@@ -44,6 +44,8 @@ AgentConfig refine_config(int obs, int act, int n, int k, double rho) {
   cfg.usc_refine_n = n;
   cfg.usc_refine_k = k;
   cfg.usc_refine_rho = rho;
+  cfg.usc_refine_rho_scale = "absolute";   // these tests pin the mechanics in absolute units
+  cfg.usc_refine_pool = "batch";
   return cfg;
 }
 
@@ -230,6 +232,7 @@ TEST(RefinementTargets, BacktracksByHalvesToTheFirstAdmissibleStep) {
   UpdateStats st;
   run(0.5 * (dev[2] + dev[3]), bounded, st);
   EXPECT_EQ(st.refined, 6);
+  EXPECT_EQ(st.refine_halvings, 3.0);
   EXPECT_NEAR(st.refine_deviation, dev[3], 1e-4 * dev[3]);
   const Eigen::VectorXf want = q0.params() + 0.125f * step;
   EXPECT_LT((bounded.params() - want).cwiseAbs().maxCoeff(), 1e-6f * (1.0f + want.cwiseAbs().maxCoeff()));
@@ -239,6 +242,75 @@ TEST(RefinementTargets, BacktracksByHalvesToTheFirstAdmissibleStep) {
   EXPECT_EQ(st.refined, 0);
   EXPECT_EQ(st.refine_deviation, 0.0);
   EXPECT_EQ(undone.params(), q0.params());
+}
+
+// With usc.refine_rho_scale = critic the bound is rho times the pool's variance of Q_prev (computed here
+// from the double reference, not the code under test), and the kept step respects it.
+TEST(RefinementTargets, CriticScaleBoundIsRhoTimesTheVarianceOfQPrev) {
+  constexpr int O = 3, A = 2, B = 48;
+  Rng rng(11);
+  Mlp q({O + A, 16, 16, 1}, Head::Linear);
+  q.init(rng, 1.0f);
+  const ref::DoubleMlp dq(q);
+  const Eigen::MatrixXf X = ref::inputs_away_from_kinks(dq, rng, O + A, B, 1.0);
+  double mean = 0.0, var = 0.0;
+  for (int j = 0; j < B; ++j) mean += dq.output(X.col(j).cast<double>()) / B;
+  for (int j = 0; j < B; ++j) var += std::pow(dq.output(X.col(j).cast<double>()) - mean, 2) / B;
+  ASSERT_GT(var, 1e-3);
+  Eigen::VectorXf u(B);
+  for (int i = 0; i < B; ++i) u(i) = static_cast<float>(rng.uniform());
+  AgentConfig cfg = refine_config(O, A, 6, 3, 0.01);
+  cfg.usc_refine_rho_scale = "critic";
+  Refiner r;
+  r.prepare(q, cfg, B);
+  Adam opt;
+  opt.init(q.num_params(), 3e-2f);   // a big step, so that the bound binds
+  UpdateStats st;
+  r.run(q, opt, X, u, stats_with({0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}), st);
+  EXPECT_NEAR(r.rho_used(), 0.01 * var, 1e-4 * 0.01 * var);
+  EXPECT_EQ(st.refined, 6);
+  EXPECT_LE(st.refine_deviation, r.rho_used());
+  EXPECT_GT(st.refine_deviation, 0.25 * r.rho_used()) << "the big step was cut back to the bound, not far below";
+}
+
+// The replay pool (usc.refine_pool = replay): its u is the query form against the penalty sub-batch's
+// Gram on the critic as it is, checked against explicit per-sample gradients and a double solve; U is
+// the top-n of the pool by that u.
+TEST(RefinementTargets, ReplayPoolScoresAreTheQueryFormAgainstTheSubBatch) {
+  constexpr int O = 3, A = 2, P = 24, R = 96;
+  Rng rng(12);
+  Mlp q({O + A, 16, 16, 1}, Head::Linear);
+  q.init(rng, 0.8f);
+  const ref::DoubleMlp dq(q);
+  const Eigen::MatrixXf K_inputs = ref::inputs_away_from_kinks(dq, rng, O + A, P, 1.0);
+  const Eigen::MatrixXf X = ref::inputs_away_from_kinks(dq, rng, O + A, R, 1.5);
+  AgentConfig cfg = refine_config(O, A, 8, 3, 1e9);
+  cfg.usc_refine_pool = "replay";
+  cfg.usc_refine_pool_size = R;
+  cfg.usc_penalty_batch = P;
+  cfg.batch = 64;
+  Refiner r;
+  r.prepare(q, cfg, R);
+  Adam opt;
+  opt.init(q.num_params(), 1e-3f);
+  UpdateStats st;
+  r.run_replay(q, opt, K_inputs, X, stats_with({0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}), st);
+  const ref::ExplicitInfluence brute(dq, K_inputs, cfg.usc_kappa);
+  ASSERT_EQ(r.pool_u().size(), R);
+  std::vector<double> b(R);
+  for (int j = 0; j < R; ++j) {
+    b[j] = brute.query(dq, X.col(j));
+    EXPECT_NEAR(r.pool_u()(j), b[j], 2e-4 * std::max(1.0, b[j])) << "pool sample " << j;
+  }
+  std::vector<int> idx(R);
+  std::iota(idx.begin(), idx.end(), 0);
+  std::sort(idx.begin(), idx.end(), [&](int x, int y) { return b[x] > b[y]; });
+  std::vector<int> top(idx.begin(), idx.begin() + 8), got = r.refined();
+  std::sort(top.begin(), top.end());
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(top, got);
+  EXPECT_EQ(st.refined, 8);
+  EXPECT_LT(st.refine_gap_after, st.refine_gap_before);
 }
 
 }  // namespace

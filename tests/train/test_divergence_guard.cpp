@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kNan = NAN;
 
-UpdateStatValues finite_stats() { return {1, 2, 3, 0.5, 4, kNan, kNan, kNan, 0}; }  // no uncertainty, no refinement
+UpdateStatValues finite_stats() { return {1, 2, 3, 0.5, 4, kNan, kNan, kNan, 0, kNan, kNan, kNan}; }  // no uncertainty, no refinement
 
 TEST(DivergenceGuard, FirstUpdateFixesWhichFieldsApply) {
   DivergenceGuard g(3, 1);

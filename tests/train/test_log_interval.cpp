@@ -92,7 +92,7 @@ TEST(LogInterval, TrainerJsonKeys) {
   for (const char* k : {"start_step", "start_time", "episodes", "ret", "cost", "len", "stat_sum", "stat_n", "updates"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j.size(), 9u);
-  EXPECT_EQ(j["stat_n"].size(), 9u);
+  EXPECT_EQ(j["stat_n"].size(), static_cast<size_t>(kUpdateStatCount));
 }
 
 }  // namespace

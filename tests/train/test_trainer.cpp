@@ -212,6 +212,12 @@ TEST(Trainer, ResumeEqualsUninterrupted) {
 // killed after its step-60 checkpoint (mid-episode), resumed to 150: the parameters and the log rows
 // of the old build's uninterrupted run.
 TEST(Trainer, OldBuildCheckpointResumesExactly) {
+  // The fixture was written by a gcc Release build with AVX-512 (-O3 -march=native). Resuming replays the
+  // current episode's actions and checks the observation's hash, which other float code (a portable or
+  // a sanitized -O2 build) does not reproduce bit for bit: there the check would test the compiler.
+#if defined(__SANITIZE_ADDRESS__) || !defined(__AVX512F__) || !defined(NDEBUG) || defined(__clang__)
+  GTEST_SKIP() << "the fixture's floats come from a gcc AVX-512 Release build";
+#endif
   const std::string dir = fresh_dir("old_build");
   const std::string data = std::string(USC_SOURCE_DIR) + "/tests/train/data";
   fs::copy(data + "/old_build_run", dir, fs::copy_options::recursive);

@@ -117,7 +117,12 @@ TEST(TrainerState, OldBuildCheckpointLoadsAndWritesBackTheSame) {
   EXPECT_EQ(s.applicable, 287);
   EXPECT_DOUBLE_EQ(s.times.checkpoint, 0.03053019);
   EXPECT_EQ(s.progress_bytes, 264);
-  EXPECT_EQ(nlohmann::json(s), old);  // the same keys and values: the layout did not move
+  // The same keys and values (the layout did not move), except that the update statistics added since
+  // (refine_gap_before, refine_gap_after) are written as empty sums at the end of the stat arrays.
+  nlohmann::json want = old;
+  for (const char* k : {"stat_sum", "stat_n"})
+    while (want["interval"][k].size() < static_cast<size_t>(kUpdateStatCount)) want["interval"][k].push_back(0);
+  EXPECT_EQ(nlohmann::json(s), want);
 }
 
 TEST(TrainerState, ForeignOrDamagedFilesAreClearErrors) {
