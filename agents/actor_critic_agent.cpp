@@ -152,6 +152,14 @@ void ActorCriticAgent::store(const float* obs, const float* action, float reward
   lagrange_.env_step();
 }
 
+void ActorCriticAgent::sample_critic_inputs(std::vector<int>& idx, Batch& batch, Eigen::MatrixXf& inputs) {
+  for (auto& i : idx) i = static_cast<int>(rng_.below(static_cast<uint64_t>(replay_.size())));
+  replay_.gather(idx.data(), static_cast<int>(idx.size()), batch);
+  normalise_obs(batch.obs);
+  inputs.topRows(cfg_.obs_dim) = batch.obs;
+  inputs.bottomRows(cfg_.act_dim) = batch.act;
+}
+
 void ActorCriticAgent::critic_input(MlpWork& w, const Eigen::MatrixXf& S, const Eigen::MatrixXf& A) {
   w.input().topRows(cfg_.obs_dim) = S;
   w.input().bottomRows(cfg_.act_dim) = A;
@@ -208,11 +216,7 @@ UpdateStats ActorCriticAgent::update() {
     case Algo::USC: {
       const Eigen::MatrixXf* ref = nullptr;
       if (cfg_.usc_reference == "replay") {
-        for (auto& i : ref_idx_) i = static_cast<int>(rng_.below(static_cast<uint64_t>(replay_.size())));
-        replay_.gather(ref_idx_.data(), static_cast<int>(ref_idx_.size()), ref_batch_);
-        normalise_obs(ref_batch_.obs);
-        ref_inputs_.topRows(cfg_.obs_dim) = ref_batch_.obs;
-        ref_inputs_.bottomRows(cfg_.act_dim) = ref_batch_.act;
+        sample_critic_inputs(ref_idx_, ref_batch_, ref_inputs_);
         ref = &ref_inputs_;
       }
       usc_.draw_actions(rng_);
@@ -224,11 +228,7 @@ UpdateStats ActorCriticAgent::update() {
   qc_opt_.step(qc_.params(), qc_.grads());
   if (cfg_.algo == Algo::USC) {
     if (cfg_.usc_refine_pool == "replay") {
-      for (auto& i : refine_idx_) i = static_cast<int>(rng_.below(static_cast<uint64_t>(replay_.size())));
-      replay_.gather(refine_idx_.data(), static_cast<int>(refine_idx_.size()), refine_batch_);
-      normalise_obs(refine_batch_.obs);
-      refine_inputs_.topRows(cfg_.obs_dim) = refine_batch_.obs;
-      refine_inputs_.bottomRows(cfg_.act_dim) = refine_batch_.act;
+      sample_critic_inputs(refine_idx_, refine_batch_, refine_inputs_);
       refiner_.run_replay(qc_, refine_opt_, qc_w_.input().leftCols(usc_.pool()), refine_inputs_, joint_stats, st);
     } else {
       refiner_.run(qc_, refine_opt_, qc_w_.input().leftCols(usc_.pool()), usc_.detached().u, joint_stats, st);

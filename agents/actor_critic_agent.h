@@ -4,6 +4,7 @@
 // only in the cost-critic loss (td / CSC / USC), USC's refinement step, the actor's use of Q_C (not in
 // ddpg) and CSC's execution-time filter.
 #include <memory>
+#include <vector>
 
 #include "agents/nn/adam.h"
 #include "agents/agent.h"
@@ -61,6 +62,8 @@ class ActorCriticAgent final : public Agent {
   // agent.obs_normalize: (s - mean) / std clipped, in place, with the running statistics of now.
   void refresh_obs_scale();
   void normalise_obs(Eigen::Ref<Eigen::MatrixXf> obs) const;
+  // A replay sample (with replacement, idx.size() of them) as critic inputs [obs; act], obs normalised.
+  void sample_critic_inputs(std::vector<int>& idx, Batch& batch, Eigen::MatrixXf& inputs);
   void evaluate_critic(const Mlp& q, const Eigen::MatrixXf& obs, const Eigen::MatrixXf& act, Eigen::VectorXf& out);
 
   AgentConfig cfg_;
