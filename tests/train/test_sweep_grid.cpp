@@ -149,14 +149,17 @@ TEST(SweepPlan, RecomputedIdMatchesAndManifestRoundTrips) {
   EXPECT_THROW(read_manifest(dir + "/nope"), UscError);
 }
 
+// Every shipped grid (configs/grids/ and the grids behind docs/results/) plans, so none rots.
 TEST(SweepPlan, ShippedGridFilesPlan) {
   int n = 0;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(USC_SOURCE_DIR) + "/configs/grids")) {
-    const SweepManifest m = plan_sweep(load_grid(e.path().string()));
-    EXPECT_GT(m.items.size(), 0u) << e.path();
-    ++n;
-  }
-  EXPECT_GT(n, 0);
+  for (const char* dir : {"/configs/grids", "/docs/results"})
+    for (const auto& e : std::filesystem::directory_iterator(std::string(USC_SOURCE_DIR) + dir)) {
+      if (e.path().extension() != ".yaml") continue;
+      const SweepManifest m = plan_sweep(load_grid(e.path().string()));
+      EXPECT_GT(m.items.size(), 0u) << e.path();
+      ++n;
+    }
+  EXPECT_GE(n, 5);
 }
 
 }  // namespace
