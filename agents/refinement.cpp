@@ -104,8 +104,12 @@ void Refiner::refine(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::Vecto
   const int B = static_cast<int>(X.cols());
   theta_prev_ = q.params();
   trust_.input() = T;
-  q.forward(trust_);
-  q_prev_t_ = trust_.output().row(0);
+  if (T.data() == X.data() && T.cols() == X.cols()) {
+    q_prev_t_ = q_prev_;   // the batch pool is its own trust set: Q_prev is already known
+  } else {
+    q.forward(trust_);
+    q_prev_t_ = trust_.output().row(0);
+  }
 
   // Top-n by u (ties by index, deterministic) and the confident set below the median.
   std::iota(order_.begin(), order_.end(), 0);
