@@ -8,7 +8,7 @@ envs: [CarGoal1, CarGoal2]
 agents: [ddpg]
 seeds: [0, 1, 2, 3, 4]
 steps: 200000
-set: {agent.lambda.max: 10}
+set: {agent.lambda.max: 10, train.checkpoint_every: 50000}   # fewer replay checkpoints: ~15 % of an item's time at 10k
 variants:
   sc-ascent: {agent: sc, set: {agent.lambda.lr: 0.01}}
   sc-pid: {agent: sc, set: {agent.lambda.mode: pid, agent.lambda.pid.kp: 0.1, agent.lambda.pid.ki: 0.01, agent.lambda.pid.kd: 0.01}}
