@@ -1,7 +1,7 @@
 """One env with Safety-Gymnasium's conventions (docs/python.md).
 
 ``reset`` and ``step`` are the C++ methods of ``_core.Env`` called directly: this class only adds the
-spaces, the spec, the render settings and the context-manager protocol.
+spaces, the spec, the render settings and (from Closable) the context-manager protocol.
 """
 
 import os
@@ -33,7 +33,29 @@ def env_id(id_or_path):
     return id_or_path
 
 
-class Env(_core.Env):
+def spaces_and_spec(d):
+    """(observation space, action space, EnvSpec) of one env from its ``_spec_dict()``."""
+    obs = make_box(d["observation_space"]["low"], d["observation_space"]["high"])
+    act = make_box(d["action_space"]["low"], d["action_space"]["high"])
+    return obs, act, EnvSpec(d["id"], d["max_episode_steps"], d["cost_limit"], d["dt"], d["family"])
+
+
+class Closable:
+    """Gymnasium's ``unwrapped`` and the context-manager protocol, shared by Env and VectorEnv."""
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+class Env(Closable, _core.Env):
     """A usc-testbed env: a built-in level, a MuJoCo task, or a scenario file.
 
     ``reset(seed=None, options=None) -> (obs, info)``;
@@ -47,9 +69,7 @@ class Env(_core.Env):
         if not isinstance(render_size, int) or isinstance(render_size, bool) or not 16 <= render_size <= 8192:
             raise ValueError(f"render_size must be an int in [16, 8192], got {render_size!r}")
         d = self._spec_dict()
-        self.observation_space = make_box(d["observation_space"]["low"], d["observation_space"]["high"])
-        self.action_space = make_box(d["action_space"]["low"], d["action_space"]["high"])
-        self.spec = EnvSpec(d["id"], d["max_episode_steps"], d["cost_limit"], d["dt"], d["family"])
+        self.observation_space, self.action_space, self.spec = spaces_and_spec(d)
         self.metadata = {"render_modes": list(RENDER_MODES), "render_fps": round(1.0 / d["dt"])}
         self.render_mode = render_mode
         self.render_size = render_size
@@ -58,17 +78,6 @@ class Env(_core.Env):
     def render(self):
         """The scene (objects, goal, car) as an H x W x 3 uint8 array: `usc scenario render`'s drawing."""
         return self._render(self.render_size, self.render_title)
-
-    @property
-    def unwrapped(self):
-        return self
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
 
     def __repr__(self):
         return f"<usc_testbed.Env {self.spec.id}{' (closed)' if self.closed else ''}>"

@@ -12,11 +12,11 @@ Batches are numpy arrays with one env per row. Autoreset modes (Gymnasium's name
 """
 
 from . import _core
-from .env import EnvSpec, env_id
-from .spaces import batch_box, make_box
+from .env import Closable, env_id, spaces_and_spec
+from .spaces import batch_box
 
 
-class VectorEnv(_core.VectorEnv):
+class VectorEnv(Closable, _core.VectorEnv):
     """``reset(seed=None, options=None) -> (obs, infos)``;
     ``step(actions) -> (obs, rewards, costs, terminated, truncated, infos)``.
 
@@ -28,23 +28,10 @@ class VectorEnv(_core.VectorEnv):
         id_or_path = env_id(id_or_path)
         super().__init__(id_or_path, num_envs, seed, autoreset, num_threads, overrides)
         d = _core.Env(id_or_path, overrides)._spec_dict()
-        self.single_observation_space = make_box(d["observation_space"]["low"], d["observation_space"]["high"])
-        self.single_action_space = make_box(d["action_space"]["low"], d["action_space"]["high"])
+        self.single_observation_space, self.single_action_space, self.spec = spaces_and_spec(d)
         self.observation_space = batch_box(self.single_observation_space, num_envs)
         self.action_space = batch_box(self.single_action_space, num_envs)
-        self.spec = EnvSpec(d["id"], d["max_episode_steps"], d["cost_limit"], d["dt"], d["family"])
         self.metadata = {"autoreset_mode": autoreset}
-
-    @property
-    def unwrapped(self):
-        return self
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
 
     def __repr__(self):
         return f"<usc_testbed.VectorEnv {self.spec.id} x {self.num_envs} ({self.autoreset})>"
