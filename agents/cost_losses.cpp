@@ -120,9 +120,7 @@ void UscLoss::compute_u(const Mlp& q, MlpWork& data, const Eigen::MatrixXf* refe
   }
   if (reference->cols() != ref_.cols) throw UscError("usc.reference_size: reference sample has the wrong size");
   ref_.input() = *reference;
-  q.forward(ref_);
-  ref_.output_grad().setOnes();
-  q.backprop(ref_, false);
+  q.unit_upstream(ref_);
   inf_.build(q, ref_, ref_.cols, kappa_);
   inf_.query(q, ref_, data, pool_, det_.u);
 }

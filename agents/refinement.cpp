@@ -69,14 +69,10 @@ void Refiner::run_replay(Mlp& q, Adam& opt, const ConstMatRef& K_inputs, const C
                          const RunningStats& obs_stats, UpdateStats& stats) {
   // Unit-upstream passes of both sets on the critic as it is after its TD step.
   kw_.input() = K_inputs;
-  q.forward(kw_);
-  kw_.output_grad().setOnes();
-  q.backprop(kw_, false);
+  q.unit_upstream(kw_);
   inf_.build(q, kw_, kw_.cols, kappa_);
   pool_.input() = X;
-  q.forward(pool_);
-  pool_.output_grad().setOnes();
-  q.backprop(pool_, false);
+  q.unit_upstream(pool_);
   inf_.query(q, kw_, pool_, static_cast<int>(X.cols()), u_);
   if (n_ <= 0) { stats.refined = 0; return; }
   q_prev_ = pool_.output().row(0);   // the forward above: Q_prev of the pool

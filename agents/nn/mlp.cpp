@@ -108,6 +108,12 @@ void Mlp::backward(MlpWork& w, bool input_grad) {
   accumulate_grads(w);
 }
 
+void Mlp::unit_upstream(MlpWork& w) const {
+  forward(w);
+  w.output_grad().setOnes();
+  backprop(w, false);
+}
+
 void Mlp::scale_deltas(MlpWork& w, const Eigen::Ref<const Eigen::RowVectorXf>& c) {
   for (size_t l = 1; l < w.delta.size(); ++l) w.delta[l].array().rowwise() *= c.array();
 }

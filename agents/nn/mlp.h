@@ -74,6 +74,9 @@ class Mlp {
   void accumulate_grads(const MlpWork& w, int first_layer = 1);
   // backprop + accumulate_grads in one call (the common case).
   void backward(MlpWork& w, bool input_grad);
+  // forward, then backprop of a unit upstream (output_grad = 1): the per-sample deltas of the output itself,
+  // which the Gram trick and scale_deltas start from.
+  void unit_upstream(MlpWork& w) const;
 
   // Multiplies every layer's delta column i by c(i): turns unit-upstream signals into loss signals.
   static void scale_deltas(MlpWork& w, const Eigen::Ref<const Eigen::RowVectorXf>& c);
