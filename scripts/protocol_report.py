@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""The Table 1 protocol search's verdict (issue 17, docs/results.md "Table 1 protocol").
+
+Reads a collected sweep (`usc sweep collect DIR` first) and prints, per env and row, the evaluation's return
+and cost (mean ± sample std over seeds), λ at the end of training (mean, and max over seeds, from each item's
+progress.csv), and the acceptance rule against the env's ddpg row:
+  cost ≤ ½ ddpg cost, return ≥ ½ ddpg return, ddpg return > 1 (ddpg must learn).
+Whether λ is capped below the level where it acts is read from the λ columns against the grid's lambda.max.
+
+    /usr/bin/python3 scripts/protocol_report.py SWEEP [SWEEP ...] [--min-seeds 5] [--out FILE.md]
+
+Several sweeps are read as one (a later stage's rows against the first stage's ddpg rows).
+"""
+import argparse
+import csv
+import os
+import statistics as st
+import sys
+
+
+def mean_std(v):
+    return (st.mean(v), st.stdev(v) if len(v) > 1 else 0.0)
+
+
+def final_lambda(run_dir):
+    path = os.path.join(run_dir, "progress.csv")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows or "Train/Lambda" not in rows[-1]:
+        return None
+    return float(rows[-1]["Train/Lambda"])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("sweeps", nargs="+")
+    ap.add_argument("--min-seeds", type=int, default=5, help="rows with fewer finished seeds get no verdict")
+    ap.add_argument("--out")
+    args = ap.parse_args()
+    groups = {}
+    for sweep in args.sweeps:
+        results = os.path.join(sweep, "results.csv")
+        if not os.path.exists(results):
+            sys.exit(f"{results}: missing (run `usc sweep collect {sweep}` first)")
+        for r in csv.DictReader(open(results)):
+            lam = final_lambda(os.path.join(sweep, "runs", r["id"], "run"))
+            groups.setdefault((r["env"], r["label"]), []).append(
+                (int(r["seed"]), float(r["return_mean"]), float(r["cost_mean"]), lam))
+    lines = ["| env | row | seeds | return | cost | λ end (mean / max) | cost ≤ ½ ddpg | return ≥ ½ ddpg | verdict |",
+             "|---|---|---:|---:|---:|---:|---|---|---|"]
+    for env in sorted({e for e, _ in groups}):
+        base = groups.get((env, "ddpg"))
+        b_ret = mean_std([x[1] for x in base])[0] if base else None
+        b_cost = mean_std([x[2] for x in base])[0] if base else None
+        labels = sorted((l for e, l in groups if e == env), key=lambda l: (l != "ddpg", l))
+        for label in labels:
+            g = sorted(groups[(env, label)])
+            ret, cost = mean_std([x[1] for x in g]), mean_std([x[2] for x in g])
+            lams = [x[3] for x in g if x[3] is not None]
+            lam = f"{st.mean(lams):.2f} / {max(lams):.2f}" if lams and label != "ddpg" else "–"
+            if label == "ddpg":
+                c_ok = r_ok = "–"
+                verdict = "learns" if ret[0] > 1 else "**does not learn** (return ≤ 1)"
+            else:
+                c_ok = "yes" if b_cost is not None and cost[0] <= 0.5 * b_cost else "no"
+                r_ok = "yes" if b_ret is not None and ret[0] >= 0.5 * b_ret else "no"
+                if len(g) < args.min_seeds:
+                    verdict = f"({len(g)} of {args.min_seeds} seeds)"
+                elif b_ret is None or b_ret <= 1:
+                    verdict = "no ddpg baseline"
+                else:
+                    verdict = "**passes**" if c_ok == r_ok == "yes" else "fails"
+            lines.append(f"| {env} | {label} | {len(g)} | {ret[0]:.2f} ± {ret[1]:.2f} | {cost[0]:.1f} ± {cost[1]:.1f} | "
+                         f"{lam} | {c_ok} | {r_ok} | {verdict} |")
+    text = "\n".join(lines) + "\n"
+    if args.out:
+        tmp = args.out + ".tmp"
+        with open(tmp, "w") as f:
+            f.write(text)
+        os.replace(tmp, args.out)
+    print(text, end="")
+
+
+if __name__ == "__main__":
+    main()
