@@ -128,7 +128,8 @@ SweepCounts run_pool(const std::string& dir, const SweepManifest& m, const std::
   size_t next = 0;
   auto last_draw = Clock::now() - std::chrono::seconds(10);
   bool stopping = false;
-  while (next < todo.size() || !running.empty()) {
+  // After a stop request, pending items stay pending: the loop only waits for the running ones.
+  while ((!stopping && next < todo.size()) || !running.empty()) {
     if (stop_requested() && !stopping) {
       stopping = true;
       display.event("sweep: stop requested; the running items write a checkpoint and stop");

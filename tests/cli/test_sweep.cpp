@@ -1,6 +1,6 @@
 // Tests the `usc sweep` and `usc table` commands end to end on tiny runs: the local pool, skip and
 // resume, shards, a failing item, a SIGKILLed pool that ends with the same results as an
-// uninterrupted one, and the Slurm array script.
+// uninterrupted one, a SIGTERMed pool that exits and resumes, and the Slurm array script.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -149,6 +149,41 @@ TEST(SweepCli, AKilledPoolEndsWithTheResultsOfAnUninterruptedOne) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_GT(last_json(r)["completed"].get<int>(), 0) << "the kill interrupted the sweep";
   EXPECT_EQ(results_of(d + "/a"), results_of(d + "/b")) << "killed after " << wait_ms << " ms";
+}
+
+// SIGTERM to a pool with items still pending: the running item checkpoints, the pool exits (it used to
+// wait forever for the pending ones) and says how to resume; running it again ends as an uninterrupted run.
+TEST(SweepCli, AStoppedPoolExitsAndResumesToTheSameResults) {
+  const std::string d = scratch_dir("sweep_stop");
+  const std::string grid = write_grid(d, "[CarGoal1]", 4000);
+  ASSERT_EQ(run_usc({"sweep", "plan", grid, "--out", d + "/a"}, d).code, 0);
+  ASSERT_EQ(run_usc({"sweep", "plan", grid, "--out", d + "/b"}, d).code, 0);
+  ASSERT_EQ(run_usc({"sweep", "run", d + "/a", "--jobs", "1"}, d).code, 0);
+  fs::create_directories(d + "/stop");
+  UscProcess p({"sweep", "run", d + "/b", "--jobs", "1"}, d + "/stop");
+  auto item_started = [&] {
+    if (!fs::exists(d + "/b/runs")) return false;
+    for (const auto& e : fs::directory_iterator(d + "/b/runs"))
+      if (fs::exists(e.path() / "run" / "progress.csv")) return true;
+    return false;
+  };
+  for (int i = 0; i < 600 && p.running() && !item_started(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(p.running()) << "the first item finished before the stop could be sent";
+  p.kill(SIGTERM);
+  int waited_ms = 0;
+  while (p.running() && waited_ms < 60000) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    waited_ms += 50;
+  }
+  ASSERT_FALSE(p.running()) << "the pool did not exit within 60 s of SIGTERM";
+  const ProcResult stopped = p.wait();
+  EXPECT_NE(stopped.code, 0);
+  EXPECT_NE(stopped.err.find("sweep run: stopped; run the same command again to resume"), std::string::npos)
+      << stopped.err;
+  EXPECT_LT(results_of(d + "/b").size(), 4u) << "items were still pending when the stop came";
+  const auto r = run_usc({"sweep", "run", d + "/b", "--jobs", "1", "--json"}, d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(results_of(d + "/a"), results_of(d + "/b"));
 }
 
 TEST(SweepCli, SlurmScriptIsAnArrayOfSweepRunIndex) {
