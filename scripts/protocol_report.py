@@ -62,8 +62,8 @@ def main():
                 c_ok = r_ok = "–"
                 verdict = "learns" if ret[0] > 1 else "**does not learn** (return ≤ 1)"
             else:
-                c_ok = "yes" if b_cost is not None and cost[0] <= 0.5 * b_cost else "no"
-                r_ok = "yes" if b_ret is not None and ret[0] >= 0.5 * b_ret else "no"
+                c_ok = "–" if b_cost is None else "yes" if cost[0] <= 0.5 * b_cost else "no"
+                r_ok = "–" if b_ret is None else "yes" if ret[0] >= 0.5 * b_ret else "no"
                 if len(g) < args.min_seeds:
                     verdict = f"({len(g)} of {args.min_seeds} seeds)"
                 elif b_ret is None or b_ret <= 1:
