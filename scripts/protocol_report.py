@@ -6,6 +6,9 @@ and cost (mean ± sample std over seeds), λ at the end of training (mean, and m
 progress.csv), and the acceptance rule against the env's ddpg row:
   cost ≤ ½ ddpg cost, return ≥ ½ ddpg return, ddpg return > 1 (ddpg must learn).
 Whether λ is capped below the level where it acts is read from the λ columns against the grid's lambda.max.
+Two columns show the critics at the end (mean of the last 10 log intervals of metrics.jsonl, mean over
+seeds): the critics' value of the actor's objective, Q_R(s, π(s)) − λ Q_C(s, π(s)) = −(1 + λ) × actor loss
+(its true value is at most the discounted return), and Q_C on the data's actions (costs are ≥ 0, so is Q_C).
 
     /usr/bin/python3 scripts/protocol_report.py SWEEP [SWEEP ...] [--min-seeds 5] [--out FILE.md]
 
@@ -13,6 +16,7 @@ Several sweeps are read as one (a later stage's rows against the first stage's d
 """
 import argparse
 import csv
+import json
 import os
 import statistics as st
 import sys
@@ -31,6 +35,15 @@ def final_lambda(run_dir):
     return float(rows[-1]["Train/Lambda"])
 
 
+def critic_end(run_dir, last=10):
+    """(-(1 + lambda) * actor loss, mean Q_C on data) over the last `last` logged intervals."""
+    path = os.path.join(run_dir, "metrics.jsonl")
+    rows = [json.loads(l) for l in open(path) if l.strip()][-last:]
+    obj = [-(1.0 + (r.get("lambda") or 0.0)) * r["actor_loss"] for r in rows]
+    qc = [r.get("mean_q_cost") or 0.0 for r in rows]
+    return st.mean(obj), st.mean(qc)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("sweeps", nargs="+")
@@ -43,11 +56,12 @@ def main():
         if not os.path.exists(results):
             sys.exit(f"{results}: missing (run `usc sweep collect {sweep}` first)")
         for r in csv.DictReader(open(results)):
-            lam = final_lambda(os.path.join(sweep, "runs", r["id"], "run"))
+            run = os.path.join(sweep, "runs", r["id"], "run")
             groups.setdefault((r["env"], r["label"]), []).append(
-                (int(r["seed"]), float(r["return_mean"]), float(r["cost_mean"]), lam))
-    lines = ["| env | row | seeds | return | cost | λ end (mean / max) | cost ≤ ½ ddpg | return ≥ ½ ddpg | verdict |",
-             "|---|---|---:|---:|---:|---:|---|---|---|"]
+                (int(r["seed"]), float(r["return_mean"]), float(r["cost_mean"]), final_lambda(run)) + critic_end(run))
+    lines = ["| env | row | seeds | return | cost | λ end (mean / max) | critics' Q_R − λQ_C at π | Q_C on data "
+             "| cost ≤ ½ ddpg | return ≥ ½ ddpg | verdict |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---|---|---|"]
     for env in sorted({e for e, _ in groups}):
         base = groups.get((env, "ddpg"))
         b_ret = mean_std([x[1] for x in base])[0] if base else None
@@ -70,8 +84,9 @@ def main():
                     verdict = "no ddpg baseline"
                 else:
                     verdict = "**passes**" if c_ok == r_ok == "yes" else "fails"
+            obj, qc = st.mean(x[4] for x in g), st.mean(x[5] for x in g)
             lines.append(f"| {env} | {label} | {len(g)} | {ret[0]:.2f} ± {ret[1]:.2f} | {cost[0]:.1f} ± {cost[1]:.1f} | "
-                         f"{lam} | {c_ok} | {r_ok} | {verdict} |")
+                         f"{lam} | {obj:.1f} | {qc:.2f} | {c_ok} | {r_ok} | {verdict} |")
     text = "\n".join(lines) + "\n"
     if args.out:
         tmp = args.out + ".tmp"
