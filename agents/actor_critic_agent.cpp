@@ -35,6 +35,14 @@ ActorCriticAgent::ActorCriticAgent(const AgentConfig& config, uint64_t seed) : c
   actor_targ_ = actor_;
   qr_targ_ = qr_;
   qc_targ_ = qc_;
+  if (cfg_.twin_reward_critic) {
+    qr2_ = Mlp(layer_sizes(O + M, cfg_.critic_hidden, 1), Head::Linear);
+    Rng init2_rng(seed, 2);   // its own stream: the other networks start as without it
+    qr2_.init(init2_rng, static_cast<float>(cfg_.last_layer_init));
+    qr2_targ_ = qr2_;
+    qr2_opt_.init(qr2_.num_params(), static_cast<float>(cfg_.lr_critic));
+    qr_next_.setZero(B);
+  }
   actor_opt_.init(actor_.num_params(), static_cast<float>(cfg_.lr_actor));
   qr_opt_.init(qr_.num_params(), static_cast<float>(cfg_.lr_critic));
   qc_opt_.init(qc_.num_params(), static_cast<float>(cfg_.lr_critic));
@@ -183,7 +191,14 @@ UpdateStats ActorCriticAgent::update() {
   actor_targ_.forward(actor_targ_w_);
   critic_input(targ_w_, batch_.next_obs, actor_targ_w_.output());
   qr_targ_.forward(targ_w_);
-  y_r_ = batch_.rew + static_cast<float>(cfg_.gamma) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
+  if (cfg_.twin_reward_critic) {
+    qr_next_ = targ_w_.output().row(0);
+    qr2_targ_.forward(targ_w_);
+    qr_next_ = qr_next_.cwiseMin(targ_w_.output().row(0));
+    y_r_ = batch_.rew + static_cast<float>(cfg_.gamma) * (1.0f - batch_.done.array()).matrix().cwiseProduct(qr_next_);
+  } else {
+    y_r_ = batch_.rew + static_cast<float>(cfg_.gamma) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
+  }
   qc_targ_.forward(targ_w_);
   if (cfg_.cost_target_floor) targ_w_.a.back() = targ_w_.a.back().cwiseMax(0.0f);
   y_c_ = batch_.cost + static_cast<float>(cfg_.gamma_cost) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
@@ -198,6 +213,12 @@ UpdateStats ActorCriticAgent::update() {
   st.reward_critic_loss = td_loss(qr_, qr_w_, y_r_, true);
   clip_grad_norm(qr_, clip);
   qr_opt_.step(qr_.params(), qr_.grads());
+  if (cfg_.twin_reward_critic) {   // same inputs and targets; qr_w_ is not read after this
+    qr2_.zero_grads();
+    td_loss(qr2_, qr_w_, y_r_, true);
+    clip_grad_norm(qr2_, clip);
+    qr2_opt_.step(qr2_.params(), qr2_.grads());
+  }
 
   // Cost critic: the algorithm's loss.
   critic_input(qc_w_, batch_.obs, batch_.act);
@@ -245,6 +266,7 @@ UpdateStats ActorCriticAgent::update() {
   polyak(actor_targ_, actor_, tau);
   polyak(qr_targ_, qr_, tau);
   polyak(qc_targ_, qc_, tau);
+  if (cfg_.twin_reward_critic) polyak(qr2_targ_, qr2_, tau);
   ++updates_;
   st.lambda = lambda();
   return st;
@@ -286,6 +308,9 @@ uint64_t ActorCriticAgent::parameter_hash() const {
   Hasher h;
   for (const Mlp* n : {&actor_, &actor_targ_, &qr_, &qr_targ_, &qc_, &qc_targ_})
     h.bytes(n->params().data(), sizeof(float) * static_cast<size_t>(n->num_params()));
+  if (cfg_.twin_reward_critic)
+    for (const Mlp* n : {&qr2_, &qr2_targ_})
+      h.bytes(n->params().data(), sizeof(float) * static_cast<size_t>(n->num_params()));
   return h.value();
 }
 

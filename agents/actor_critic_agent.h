@@ -51,6 +51,7 @@ class ActorCriticAgent final : public Agent {
   Mlp& actor() { return actor_; }
   Mlp& reward_critic() { return qr_; }
   Mlp& cost_critic() { return qc_; }
+  Mlp& reward_critic2_target() { return qr2_targ_; }   // agent.twin_reward_critic only
   Lagrange& lagrange() { return lagrange_; }
   int64_t updates() const { return updates_; }
   // The CSC rejection threshold now.
@@ -70,6 +71,8 @@ class ActorCriticAgent final : public Agent {
   Rng rng_;
   Mlp actor_, actor_targ_, qr_, qr_targ_, qc_, qc_targ_;
   Adam actor_opt_, qr_opt_, qc_opt_, refine_opt_;
+  Mlp qr2_, qr2_targ_;   // agent.twin_reward_critic: the second reward critic and its target
+  Adam qr2_opt_;
   ReplayBuffer replay_;
   ActionNoise noise_;
   Lagrange lagrange_;
@@ -82,7 +85,7 @@ class ActorCriticAgent final : public Agent {
   // Update workspaces (sized once in the constructor).
   Batch batch_, ref_batch_, refine_batch_;   // refine_batch_: refinement's replay pool
   MlpWork actor_w_, actor_targ_w_, qr_w_, qc_w_, targ_w_, pi_q_w_;
-  Eigen::RowVectorXf y_r_, y_c_;
+  Eigen::RowVectorXf y_r_, y_c_, qr_next_;   // qr_next_: min of the two target reward critics (twin)
   Eigen::MatrixXf ref_inputs_, refine_inputs_;
   std::vector<int> ref_idx_, refine_idx_;
   CscLoss csc_;

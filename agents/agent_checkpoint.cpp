@@ -64,6 +64,11 @@ void ActorCriticAgent::save(const std::string& path, bool with_replay) const {
   write_adam(w, "reward_critic_adam", qr_opt_);
   write_adam(w, "cost_critic_adam", qc_opt_);
   write_adam(w, "refine_adam", refine_opt_);
+  if (cfg_.twin_reward_critic) {   // only then: other agents' files stay byte for byte as before
+    write_net(w, "reward_critic_2", qr2_);
+    write_net(w, "reward_critic_2_target", qr2_targ_);
+    write_adam(w, "reward_critic_2_adam", qr2_opt_);
+  }
   w.tag("lambda");
   w.f64(lagrange_.lambda_);
   w.i64(lagrange_.count_);
@@ -145,6 +150,11 @@ void ActorCriticAgent::load(const std::string& path) {
   read_adam(r, "reward_critic_adam", next.qr_opt_);
   read_adam(r, "cost_critic_adam", next.qc_opt_);
   read_adam(r, "refine_adam", next.refine_opt_);
+  if (cfg_.twin_reward_critic) {
+    read_net(r, "reward_critic_2", next.qr2_);
+    read_net(r, "reward_critic_2_target", next.qr2_targ_);
+    read_adam(r, "reward_critic_2_adam", next.qr2_opt_);
+  }
   r.tag("lambda");
   next.lagrange_.lambda_ = r.f64("lambda");
   next.lagrange_.count_ = static_cast<int>(r.i64("lambda"));
@@ -220,6 +230,9 @@ void ActorCriticAgent::load(const std::string& path) {
   qr_opt_ = next.qr_opt_;
   qc_opt_ = next.qc_opt_;
   refine_opt_ = next.refine_opt_;
+  qr2_ = next.qr2_;
+  qr2_targ_ = next.qr2_targ_;
+  qr2_opt_ = next.qr2_opt_;
   lagrange_ = next.lagrange_;
   rng_ = next.rng_;
   noise_ = next.noise_;

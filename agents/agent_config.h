@@ -34,6 +34,10 @@ struct AgentConfig {
   // Bootstrap the cost target from max(0, Qbar_C): costs are non-negative, so is their value. Off = as
   // written in the references (docs/agents.md, "Observed behaviour").
   bool cost_target_floor = false;
+  // TD3's clipped double Q for the reward critic (Fujimoto et al. 2018): a second Q_R with its own target,
+  // both trained on y_R = r + gamma (1 - d) min(Qbar_R1, Qbar_R2)(s', pibar(s')); the actor follows Q_R1.
+  // Against the overestimation of Q_R at the actor's actions (docs/results.md, "Table 1 protocol").
+  bool twin_reward_critic = false;
   double tau = 0.005;              // Polyak rate of all three targets, after every update
 
   int batch = 256;

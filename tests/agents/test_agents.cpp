@@ -1,5 +1,5 @@
-// Agent behaviour: DDPG learns a toy task, sc respects a cost limit, lambda's direction, determinism
-// and the factory.
+// Agent behaviour: DDPG learns a toy task, sc respects a cost limit, lambda's direction, determinism,
+// the factory, the cost-target floor and the twin reward critic.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -216,6 +216,76 @@ TEST(Agents, CostTargetFloorStopsTheCostValueDriftingBelowZero) {
   std::printf("mean Q_C: as written %.4f, floored %.4f\n", as_written, floored);
   EXPECT_LT(as_written, -0.05);
   EXPECT_GT(floored, -0.02);
+}
+
+// twin_reward_critic: y_R uses min(Qbar_R1, Qbar_R2). With the second target pinned to a constant far above
+// the first, the min is Qbar_R1 and the first update's reward-critic loss is bit-identical to a single-critic
+// agent's (same streams: the second critic has its own init stream); pinned far below, y_R = r - gamma 50
+// and the loss jumps. A max instead of the min, or the second target left out, fails one of the two.
+TEST(Agents, TwinRewardCriticBootstrapsTheMinimumOfItsTwoTargets) {
+  auto first_loss = [](int twin, float pinned) {
+    AgentConfig cfg = test::toy_config(Algo::SC, 3, 2);
+    cfg.twin_reward_critic = twin != 0;
+    ActorCriticAgent agent(cfg, 7);
+    Rng rng(8);
+    std::vector<float> o(3), o2(3), a(2);
+    for (int t = 0; t < 300; ++t) {
+      for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+      for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
+      agent.random_action(a.data());
+      agent.store(o.data(), a.data(), static_cast<float>(rng.uniform(-1, 1)), 0.0f, o2.data(), false);
+    }
+    if (twin) {
+      Mlp& q2 = agent.reward_critic2_target();
+      q2.params().setZero();
+      q2.b(q2.layers())(0) = pinned;   // Qbar_R2 = pinned everywhere
+    }
+    return agent.update().reward_critic_loss;
+  };
+  const double single = first_loss(0, 0.0f), above = first_loss(1, 50.0f), below = first_loss(1, -50.0f);
+  std::printf("first reward-critic loss: single %.6g, twin (Qbar_R2 = +50) %.6g, twin (Qbar_R2 = -50) %.6g\n",
+              single, above, below);
+  EXPECT_EQ(above, single);
+  EXPECT_GT(below, 1000.0);   // (Q - (r - 0.99 * 50))^2 with |Q|, |r| <= ~1
+}
+
+// The second critic is part of the checkpoint: save, load into a fresh agent, and both continue identically.
+TEST(Agents, TwinRewardCriticCheckpointResumesExactly) {
+  AgentConfig cfg = test::toy_config(Algo::SC, 3, 2);
+  cfg.twin_reward_critic = true;
+  auto fill = [](ActorCriticAgent& agent, Rng& rng, int n) {
+    std::vector<float> o(3), o2(3), a(2);
+    for (int t = 0; t < n; ++t) {
+      for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+      for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
+      agent.random_action(a.data());
+      agent.store(o.data(), a.data(), static_cast<float>(rng.uniform(-1, 1)), 0.0f, o2.data(), false);
+    }
+  };
+  ActorCriticAgent a(cfg, 9);
+  Rng rng(10);
+  fill(a, rng, 300);
+  for (int i = 0; i < 20; ++i) a.update();
+  const std::string path = ::testing::TempDir() + "/twin_agent.bin";
+  a.save(path, true);
+  ActorCriticAgent b(cfg, 123);
+  b.load(path);
+  EXPECT_EQ(a.parameter_hash(), b.parameter_hash());
+  for (int i = 0; i < 20; ++i) {
+    a.update();
+    b.update();
+  }
+  EXPECT_EQ(a.parameter_hash(), b.parameter_hash());
+  AgentConfig single = cfg;
+  single.twin_reward_critic = false;
+  ActorCriticAgent c(single, 9);
+  EXPECT_NE(c.parameter_hash(), a.parameter_hash());
+  try {
+    c.load(path);
+    ADD_FAILURE() << "a single-critic agent loaded a twin checkpoint";
+  } catch (const UscError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -137,6 +137,7 @@ struct AgentCase {
   const char* noise;
   const char* refine_pool = "replay";
   bool obs_normalize = false;
+  bool twin = false;
 };
 
 TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
@@ -146,7 +147,8 @@ TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
                              {Algo::SC, 256, "batch", "gaussian"},  {Algo::USC, 256, "batch", "gaussian"},
                              {Algo::USC, 64, "batch", "gaussian", "batch"},
                              {Algo::CSC, 64, "batch", "gaussian", "replay", true},
-                             {Algo::USC, 64, "replay", "gaussian", "replay", true}};
+                             {Algo::USC, 64, "replay", "gaussian", "replay", true},
+                             {Algo::SC, 64, "batch", "gaussian", "replay", true, true}};
   for (const auto& k : cases) {
     AgentConfig cfg;   // the production shape: obs 72, act 2, batch 256
     cfg.algo = k.algo;
@@ -155,6 +157,7 @@ TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
     cfg.noise = k.noise;
     cfg.usc_refine_pool = k.refine_pool;
     cfg.obs_normalize = k.obs_normalize;
+    cfg.twin_reward_critic = k.twin;
     cfg.replay_capacity = 2000;
     cfg.csc_epsilon_rule = "fixed";
     cfg.csc_epsilon = -1.0;   // the filter always runs to its fallback: the longest act() path
@@ -179,7 +182,8 @@ TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
       agent.end_episode(3.0);
     }
     EXPECT_EQ(c.count(), 0) << to_string(k.algo) << " hidden " << k.hidden << " reference " << k.reference
-                             << " refine pool " << k.refine_pool << " obs_normalize " << k.obs_normalize;
+                             << " refine pool " << k.refine_pool << " obs_normalize " << k.obs_normalize
+                             << " twin " << k.twin;
   }
 }
 
