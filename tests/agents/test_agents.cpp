@@ -183,6 +183,19 @@ TEST(Agents, OuNoiseIsCorrelatedAndResetsAtEpisodeStart) {
   EXPECT_EQ(n.state()(0), 0.0f);
 }
 
+// n random non-terminal transitions (obs 3, act 2, cost 0) of uniform observations and random actions;
+// the reward is uniform in [-1, 1] or 0.
+void fill_replay(ActorCriticAgent& agent, Rng& rng, int n, bool random_reward) {
+  std::vector<float> o(3), o2(3), a(2);
+  for (int t = 0; t < n; ++t) {
+    for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+    for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
+    agent.random_action(a.data());
+    const float r = random_reward ? static_cast<float>(rng.uniform(-1, 1)) : 0.0f;
+    agent.store(o.data(), a.data(), r, 0.0f, o2.data(), false);
+  }
+}
+
 // Zero costs on non-terminal transitions: the true cost value is 0 everywhere. USC's term as written
 // lowers Q_C at random actions and the bootstrap carries that to the data (docs/agents.md); with
 // cost_target_floor the targets stay >= 0, so Q_C on the data stays near 0.
@@ -195,13 +208,7 @@ TEST(Agents, CostTargetFloorStopsTheCostValueDriftingBelowZero) {
     cfg.cost_target_floor = floor;
     ActorCriticAgent agent(cfg, 5);
     Rng rng(6);
-    std::vector<float> o(3), o2(3), a(2);
-    for (int t = 0; t < 2000; ++t) {
-      for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
-      for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
-      agent.random_action(a.data());
-      agent.store(o.data(), a.data(), 0.0f, 0.0f, o2.data(), false);
-    }
+    fill_replay(agent, rng, 2000, false);
     for (int i = 0; i < 1500; ++i) agent.update();
     Eigen::MatrixXf S(3, 500), A(2, 500);
     for (int j = 0; j < 500; ++j) {
@@ -228,13 +235,7 @@ TEST(Agents, TwinRewardCriticBootstrapsTheMinimumOfItsTwoTargets) {
     cfg.twin_reward_critic = twin != 0;
     ActorCriticAgent agent(cfg, 7);
     Rng rng(8);
-    std::vector<float> o(3), o2(3), a(2);
-    for (int t = 0; t < 300; ++t) {
-      for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
-      for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
-      agent.random_action(a.data());
-      agent.store(o.data(), a.data(), static_cast<float>(rng.uniform(-1, 1)), 0.0f, o2.data(), false);
-    }
+    fill_replay(agent, rng, 300, true);
     if (twin) {
       Mlp& q2 = agent.reward_critic2_target();
       q2.params().setZero();
@@ -253,18 +254,9 @@ TEST(Agents, TwinRewardCriticBootstrapsTheMinimumOfItsTwoTargets) {
 TEST(Agents, TwinRewardCriticCheckpointResumesExactly) {
   AgentConfig cfg = test::toy_config(Algo::SC, 3, 2);
   cfg.twin_reward_critic = true;
-  auto fill = [](ActorCriticAgent& agent, Rng& rng, int n) {
-    std::vector<float> o(3), o2(3), a(2);
-    for (int t = 0; t < n; ++t) {
-      for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
-      for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
-      agent.random_action(a.data());
-      agent.store(o.data(), a.data(), static_cast<float>(rng.uniform(-1, 1)), 0.0f, o2.data(), false);
-    }
-  };
   ActorCriticAgent a(cfg, 9);
   Rng rng(10);
-  fill(a, rng, 300);
+  fill_replay(a, rng, 300, true);
   for (int i = 0; i < 20; ++i) a.update();
   const std::string path = ::testing::TempDir() + "/twin_agent.bin";
   a.save(path, true);
