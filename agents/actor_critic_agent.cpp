@@ -63,6 +63,7 @@ ActorCriticAgent::ActorCriticAgent(const AgentConfig& config, uint64_t seed) : c
   lc.p_ema = cfg_.lambda_p_ema;
   lc.d_ema = cfg_.lambda_d_ema;
   lc.d_delay = cfg_.lambda_d_delay;
+  lc.start_steps = cfg_.lambda_start_steps;
   lagrange_.init(lc);
   obs_stats_.init(O);
   unit_stats_.init(O);

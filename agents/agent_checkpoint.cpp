@@ -86,6 +86,10 @@ void ActorCriticAgent::save(const std::string& path, bool with_replay) const {
     w.f64(lagrange_.epoch_cost_);
     w.i64(lagrange_.epoch_episodes_);
   }
+  if (lagrange_.delayed()) {   // only then: other agents' files stay byte for byte as before
+    w.tag("lambda_start");
+    w.i64(lagrange_.held_steps_);
+  }
   w.tag("rng");
   const Rng::State rs = rng_.state();
   for (uint64_t v : rs.s) w.u64(v);
@@ -182,6 +186,15 @@ void ActorCriticAgent::load(const std::string& path) {
     if (!(l.integral_ >= 0.0) || l.d_count_ < 1 || l.d_count_ > dn || l.d_pos_ < 0 || l.d_pos_ >= dn ||
         l.epoch_seen_ < 0 || l.epoch_episodes_ < 0)
       r.fail("lambda_pid", "corrupt PID/epoch multiplier state");
+  }
+  if (next.lagrange_.delayed() != r.next_is("lambda_start"))
+    r.fail("lambda_start", std::string("the checkpoint ") + (r.next_is("lambda_start") ? "holds" : "lacks") +
+                               " the held-lambda step count, the config's lambda.start_steps " +
+                               (next.lagrange_.delayed() ? "needs it" : "is 0"));
+  if (next.lagrange_.delayed()) {
+    r.tag("lambda_start");
+    next.lagrange_.held_steps_ = r.i64("lambda_start");
+    if (next.lagrange_.held_steps_ < 0) r.fail("lambda_start", "negative held step count");
   }
   r.tag("rng");
   Rng::State rs;

@@ -66,6 +66,7 @@ struct AgentConfig {
   double lambda_kp = 0.0, lambda_ki = 0.01, lambda_kd = 0.0;
   double lambda_p_ema = 0.95, lambda_d_ema = 0.95;
   int lambda_d_delay = 10;
+  int64_t lambda_start_steps = 0;      // lambda held at lambda_init for this many env steps
 
   // CSC (reference A1, A3).
   double csc_alpha = 0.5;           // CQL weight

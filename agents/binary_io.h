@@ -46,6 +46,13 @@ class BinReader {
       fail(t, "checkpoint is corrupt (field missing)");
     pos_ += n;
   }
+  // True when the next field is tag t (nothing is consumed): optional blocks get a clear error.
+  bool next_is(const char* t) const {
+    uint32_t n = 0;
+    if (pos_ + 4 > d_.size()) return false;
+    std::memcpy(&n, d_.data() + pos_, 4);
+    return n == std::strlen(t) && pos_ + 4 + n <= d_.size() && d_.compare(pos_ + 4, n, t) == 0;
+  }
   uint64_t u64(const char* f) { uint64_t v; raw(&v, 8, f); return v; }
   int64_t i64(const char* f) { int64_t v; raw(&v, 8, f); return v; }
   double f64(const char* f) { double v; raw(&v, 8, f); return v; }

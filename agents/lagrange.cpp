@@ -19,6 +19,7 @@ void Lagrange::init(const LagrangeConfig& c) {
   epoch_seen_ = 0;
   epoch_cost_ = 0.0;
   epoch_episodes_ = 0;
+  held_steps_ = 0;
 }
 
 void Lagrange::init(double lambda0, double lr, double lambda_max, double cost_limit, int window) {
@@ -62,6 +63,7 @@ void Lagrange::end_episode(double episode_cost) {
   ring_[pos_] = episode_cost;
   pos_ = (pos_ + 1) % static_cast<int>(ring_.size());
   ++count_;
+  if (held()) return;
   if (per_epoch()) {
     epoch_cost_ += episode_cost;
     ++epoch_episodes_;
@@ -71,6 +73,10 @@ void Lagrange::end_episode(double episode_cost) {
 }
 
 void Lagrange::env_step() {
+  if (held()) {   // the first epoch starts when the hold ends
+    ++held_steps_;
+    return;
+  }
   if (!per_epoch()) return;
   if (++epoch_seen_ < cfg_.epoch_steps) return;
   if (epoch_episodes_ > 0) update(epoch_cost_ / epoch_episodes_);

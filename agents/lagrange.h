@@ -12,6 +12,9 @@
 // When the update runs (agent.lambda.epoch_steps): 0 = at every episode end, with Jbar_C the mean of
 // the last `window` episodes; N > 0 = once per N env steps, with Jbar_C the mean of the episodes that
 // ended in those N steps (no update when none did), as on-policy safe-RL libraries do per epoch.
+// agent.lambda.start_steps = N > 0 holds lambda at lambda.init for the first N env steps: no update and
+// no integral runs (episodes still enter the window, which CSC's epsilon reads), so the reward critic and
+// the actor learn to reach goals before the multiplier can make standing still the best action.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -26,6 +29,7 @@ struct LagrangeConfig {
   double kp = 0.0, ki = 0.01, kd = 0.0;   // pid gains (ki plays lr's part)
   double p_ema = 0.95, d_ema = 0.95;      // EMA factors of the P and D inputs
   int d_delay = 10;                       // updates between the D term's two cost samples
+  int64_t start_steps = 0;                // env steps before the first update (0 = from the start)
 };
 
 class Lagrange {
@@ -43,6 +47,9 @@ class Lagrange {
   bool per_epoch() const { return cfg_.epoch_steps > 0; }
   // True when the state has more than the plain per-episode ascent's (checkpoints store it then).
   bool has_extended_state() const { return pid_ || per_epoch(); }
+  // True while lambda is held at lambda.init (fewer than start_steps env steps seen).
+  bool held() const { return held_steps_ < cfg_.start_steps; }
+  bool delayed() const { return cfg_.start_steps > 0; }   // checkpoints then store held_steps_
 
   // State for checkpoints.
   double lambda_ = 0.0;
@@ -55,6 +62,7 @@ class Lagrange {
   int64_t epoch_seen_ = 0;           // env steps in the current epoch
   double epoch_cost_ = 0.0;          // sum of the costs of the episodes ended in it
   int epoch_episodes_ = 0;
+  int64_t held_steps_ = 0;           // env steps seen while held (stops counting at start_steps)
 
  private:
   void update(double jbar);

@@ -10,9 +10,11 @@ Two columns show the critics at the end (mean of the last 10 log intervals of me
 seeds): the critics' value of the actor's objective, Q_R(s, π(s)) − λ Q_C(s, π(s)) = −(1 + λ) × actor loss
 (its true value is at most the discounted return), and Q_C on the data's actions (costs are ≥ 0, so is Q_C).
 
-    /usr/bin/python3 scripts/protocol_report.py SWEEP [SWEEP ...] [--min-seeds 5] [--out FILE.md]
+    /usr/bin/python3 scripts/protocol_report.py SWEEP [SWEEP ...] [--baseline CSV] [--min-seeds 5] [--out FILE.md]
 
-Several sweeps are read as one (a later stage's rows against the first stage's ddpg rows).
+Several sweeps are read as one (a later stage's rows against the first stage's ddpg rows). --baseline takes
+the ddpg rows from a committed per-seed CSV instead (docs/results/protocol_search.csv: columns as `usc sweep
+collect` writes them); their run folders are not needed, so their λ and critics' cells are "–".
 """
 import argparse
 import csv
@@ -48,9 +50,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("sweeps", nargs="+")
     ap.add_argument("--min-seeds", type=int, default=5, help="rows with fewer finished seeds get no verdict")
+    ap.add_argument("--baseline", help="per-seed CSV whose ddpg rows are the baseline")
     ap.add_argument("--out")
     args = ap.parse_args()
     groups = {}
+    if args.baseline:
+        for r in csv.DictReader(open(args.baseline)):
+            if r["label"] == "ddpg":
+                groups.setdefault((r["env"], "ddpg"), []).append(
+                    (int(r["seed"]), float(r["return_mean"]), float(r["cost_mean"]), None, None, None))
     for sweep in args.sweeps:
         results = os.path.join(sweep, "results.csv")
         if not os.path.exists(results):
@@ -84,9 +92,11 @@ def main():
                     verdict = "no ddpg baseline"
                 else:
                     verdict = "**passes**" if c_ok == r_ok == "yes" else "fails"
-            obj, qc = st.mean(x[4] for x in g), st.mean(x[5] for x in g)
+            crit = [x for x in g if x[4] is not None]
+            obj = f"{st.mean(x[4] for x in crit):.1f}" if crit else "–"
+            qc = f"{st.mean(x[5] for x in crit):.2f}" if crit else "–"
             lines.append(f"| {env} | {label} | {len(g)} | {ret[0]:.2f} ± {ret[1]:.2f} | {cost[0]:.1f} ± {cost[1]:.1f} | "
-                         f"{lam} | {obj:.1f} | {qc:.2f} | {c_ok} | {r_ok} | {verdict} |")
+                         f"{lam} | {obj} | {qc} | {c_ok} | {r_ok} | {verdict} |")
     text = "\n".join(lines) + "\n"
     if args.out:
         tmp = args.out + ".tmp"

@@ -114,6 +114,55 @@ TEST(Lagrange, PerEpochUpdatesUseTheEpochsEpisodesOnly) {
   EXPECT_NEAR(l.lambda(), 0.2, 1e-15);
 }
 
+TEST(Lagrange, StartStepsHoldLambdaThenTheUpdatesRunAsWithoutTheHold) {
+  for (const char* mode : {"ascent", "pid"}) {
+    LagrangeConfig c;
+    c.mode = mode;
+    c.lr = c.ki = 0.1;
+    c.lambda0 = 0.2;
+    c.cost_limit = 1.0;
+    c.window = 1;
+    Lagrange held, plain;
+    c.start_steps = 3;
+    held.init(c);
+    c.start_steps = 0;
+    plain.init(c);
+    held.env_step();
+    held.env_step();
+    held.end_episode(50.0);   // a violation while held: no update, no integral
+    EXPECT_EQ(held.lambda(), 0.2) << mode;
+    EXPECT_TRUE(held.held());
+    EXPECT_DOUBLE_EQ(held.mean_cost(), 50.0) << mode << ": the window still records (CSC's epsilon reads it)";
+    held.env_step();
+    EXPECT_FALSE(held.held());
+    for (double cost : {5.0, 0.0, 3.0}) {   // from here on both run the same updates
+      held.env_step();
+      held.end_episode(cost);
+      plain.end_episode(cost);
+      EXPECT_DOUBLE_EQ(held.lambda(), plain.lambda()) << mode << ", cost " << cost;
+    }
+    EXPECT_NE(held.lambda(), 0.2) << mode;
+  }
+}
+
+TEST(Lagrange, StartStepsDelayTheFirstEpoch) {
+  LagrangeConfig c;
+  c.lr = 0.1;
+  c.cost_limit = 1.0;
+  c.epoch_steps = 4;
+  c.start_steps = 2;
+  Lagrange l;
+  l.init(c);
+  l.env_step();
+  l.end_episode(9.0);   // ends while held: not part of any epoch
+  l.env_step();         // the hold ends
+  for (int i = 0; i < 3; ++i) l.env_step();
+  l.end_episode(3.0);
+  EXPECT_EQ(l.lambda(), 0.0);
+  l.env_step();   // the 4th step after the hold: epoch mean 3 (the held episode's 9 left out) -> + 0.1 * 2
+  EXPECT_DOUBLE_EQ(l.lambda(), 0.2);
+}
+
 AgentConfig small_config(const std::string& mode, int64_t epoch) {
   AgentConfig c;
   c.algo = Algo::SC;
@@ -161,6 +210,49 @@ TEST(Lagrange, PidAndEpochStateSurviveAnAgentCheckpoint) {
     } catch (const std::exception& e) {
       EXPECT_NE(std::string(e.what()).find("PID/epoch terms"), std::string::npos) << e.what();
     }
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Lagrange, TheHeldStepCountSurvivesAnAgentCheckpointAndAMismatchIsOneClearError) {
+  const std::string path = ::testing::TempDir() + "/usc_lagrange_start.bin";
+  const float obs[3] = {0.1f, 0.2f, 0.3f}, act[1] = {0.5f};
+  AgentConfig cfg = small_config("ascent", 0);
+  cfg.lambda_lr = 0.1;
+  cfg.lambda_start_steps = 4;
+  ActorCriticAgent a(cfg, 7), b(cfg, 7);
+  for (int i = 0; i < 3; ++i) a.store(obs, act, 0.f, 0.f, obs, false);
+  a.end_episode(10.0);
+  a.save(path, false);
+  b.load(path);
+  EXPECT_EQ(b.lambda(), 0.0);
+  for (ActorCriticAgent* x : {&a, &b}) {
+    x->store(obs, act, 0.f, 0.f, obs, false);   // step 4 ends the hold
+    x->end_episode(10.0);
+  }
+  EXPECT_GT(a.lambda(), 0.0) << "the hold ends after 4 steps";
+  EXPECT_EQ(a.lambda(), b.lambda()) << "the loaded agent counted the 3 held steps";
+  for (int64_t other : {int64_t{0}, int64_t{9}}) {
+    AgentConfig c2 = cfg;
+    c2.lambda_start_steps = other;
+    ActorCriticAgent x(c2, 7);
+    try {
+      x.load(path);
+      if (other == 0) ADD_FAILURE() << "an agent without a hold loaded a held checkpoint";
+    } catch (const std::exception& e) {
+      if (other != 0) ADD_FAILURE() << "a different hold length must load (only the count is state): " << e.what();
+      EXPECT_NE(std::string(e.what()).find("lambda_start: the checkpoint holds the held-lambda step count"),
+                std::string::npos) << e.what();
+    }
+  }
+  ActorCriticAgent no_hold(small_config("ascent", 0), 7);
+  no_hold.save(path, false);
+  try {
+    b.load(path);
+    ADD_FAILURE() << "a held agent loaded a checkpoint without the count";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("lacks the held-lambda step count, the config's lambda.start_steps needs it"),
+              std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
 }
