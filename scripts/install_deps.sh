@@ -11,6 +11,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   ffmpeg                            # usc video: H.264 MP4 and GIF encoding (PNG frames work without it)
+  python3-matplotlib python3-scipy  # the results scripts (scripts/plot_*.py, refine_knn_bench.py)
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -23,13 +23,20 @@ ConfigRequest request_for(const GridSpec& g, const std::string& env, const std::
   return req;
 }
 
-// Each setting alone first, so a bad key or value is reported at its own line of the grid file.
+// Each setting alone first, so a bad key or value is reported at its own line of the grid file. A setting
+// that fails alone but passes among all of its row's settings is valid (a rule across keys, e.g.
+// lambda.init <= lambda.max with both set); it is reported at its line only when the whole row fails too.
 void check_sets(const GridSpec& g, const std::string& agent, const std::vector<std::string>& sets,
-                const std::vector<int>& lines, const std::string& where) {
+                const std::vector<int>& lines, const std::string& where, const std::vector<std::string>& row_sets) {
   for (size_t i = 0; i < sets.size(); ++i) {
     try {
       resolve_new_run(request_for(g, g.envs.front(), agent, {sets[i]}, g.seeds.front()));
     } catch (const UscError& e) {
+      try {
+        resolve_new_run(request_for(g, g.envs.front(), agent, row_sets, g.seeds.front()));
+        continue;
+      } catch (const UscError&) {
+      }
       const std::string key = sets[i].substr(0, sets[i].find('='));
       throw UscError(located(g.file, i < lines.size() ? lines[i] : 0, 0, where + key, e.what()));
     }
@@ -88,8 +95,11 @@ SweepManifest plan_sweep(const GridSpec& g) {
     r.sets.insert(r.sets.end(), v.sets.begin(), v.sets.end());
     rows.push_back(r);
   }
-  check_sets(g, rows.front().agent, g.sets, g.set_lines, "set.");
-  for (const auto& v : g.variants) check_sets(g, v.agent, v.sets, v.set_lines, "variants." + v.name + ".set.");
+  check_sets(g, rows.front().agent, g.sets, g.set_lines, "set.", g.sets);
+  for (size_t k = 0; k < g.variants.size(); ++k) {
+    const auto& v = g.variants[k];
+    check_sets(g, v.agent, v.sets, v.set_lines, "variants." + v.name + ".set.", rows[g.agents.size() + k].sets);
+  }
 
   SweepManifest m;
   m.name = g.name;

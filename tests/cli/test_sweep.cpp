@@ -128,12 +128,17 @@ TEST(SweepCli, AFailingItemIsRecordedAndDoesNotStopTheOthers) {
   EXPECT_EQ(r.last_out_line(), "0-3");
 }
 
-TEST(SweepCli, AKilledPoolEndsWithTheResultsOfAnUninterruptedOne) {
-  const std::string d = scratch_dir("sweep_kill");
+// The interruption tests' prelude: two plans of one grid in d/a and d/b, d/a run uninterrupted (the reference).
+void plan_two_and_run_the_first(const std::string& d, const std::string& jobs) {
   const std::string grid = write_grid(d, "[CarGoal1]", 4000);
   ASSERT_EQ(run_usc({"sweep", "plan", grid, "--out", d + "/a"}, d).code, 0);
   ASSERT_EQ(run_usc({"sweep", "plan", grid, "--out", d + "/b"}, d).code, 0);
-  ASSERT_EQ(run_usc({"sweep", "run", d + "/a", "--jobs", "2"}, d).code, 0);
+  ASSERT_EQ(run_usc({"sweep", "run", d + "/a", "--jobs", jobs}, d).code, 0);
+}
+
+TEST(SweepCli, AKilledPoolEndsWithTheResultsOfAnUninterruptedOne) {
+  const std::string d = scratch_dir("sweep_kill");
+  ASSERT_NO_FATAL_FAILURE(plan_two_and_run_the_first(d, "2"));
   // SIGKILL the pool at a random moment while items run (its workers die with it), then run again.
   std::mt19937 rng(static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
   const int wait_ms = 200 + static_cast<int>(rng() % 700);
@@ -155,10 +160,7 @@ TEST(SweepCli, AKilledPoolEndsWithTheResultsOfAnUninterruptedOne) {
 // wait forever for the pending ones) and says how to resume; running it again ends as an uninterrupted run.
 TEST(SweepCli, AStoppedPoolExitsAndResumesToTheSameResults) {
   const std::string d = scratch_dir("sweep_stop");
-  const std::string grid = write_grid(d, "[CarGoal1]", 4000);
-  ASSERT_EQ(run_usc({"sweep", "plan", grid, "--out", d + "/a"}, d).code, 0);
-  ASSERT_EQ(run_usc({"sweep", "plan", grid, "--out", d + "/b"}, d).code, 0);
-  ASSERT_EQ(run_usc({"sweep", "run", d + "/a", "--jobs", "1"}, d).code, 0);
+  ASSERT_NO_FATAL_FAILURE(plan_two_and_run_the_first(d, "1"));
   fs::create_directories(d + "/stop");
   UscProcess p({"sweep", "run", d + "/b", "--jobs", "1"}, d + "/stop");
   auto item_started = [&] {

@@ -84,6 +84,19 @@ TEST(SweepGrid, BadSettingsAreReportedAtTheirLine) {
   EXPECT_EQ(v.rfind("g.yaml:7: variants.x.set.agent.batch: ", 0), 0u) << v;
 }
 
+// lambda.init alone is above the default lambda.max (0.05); with the grid's lambda.max it is valid, without it
+// the error is at its own line.
+TEST(SweepGrid, ASettingValidOnlyWithItsRowsOtherSettingsPlans) {
+  const std::string head = "envs: [CarGoal1]\nagents: []\nseeds: [0]\n";
+  const GridSpec g = parse_grid(head + "set: {agent.lambda.max: 10}\nvariants:\n  x: {agent: sc, set: {agent.lambda.init: 0.3}}\n",
+                                "g.yaml");
+  const SweepManifest m = plan_sweep(g);
+  ASSERT_EQ(m.items.size(), 1u);
+  const std::string e = error_of(head + "variants:\n  x: {agent: sc, set: {agent.lambda.init: 0.3}}\n");
+  EXPECT_EQ(e.rfind("g.yaml:5: variants.x.set.agent.lambda.init: ", 0), 0u) << e;
+  EXPECT_NE(e.find("larger than lambda.max"), std::string::npos) << e;
+}
+
 TEST(SweepGrid, UnknownEnvAndCostMapsOfAMujocoTaskAreErrors) {
   EXPECT_NE(error_of("envs: [CarGoal9]\nagents: [sc]\nseeds: [0]\n").find("CarGoal9"), std::string::npos);
   EXPECT_NE(error_of("envs: [FetchReachSafe]\nagents: [sc]\nseeds: [0]\ncostmap: {layouts: 1}\n").find("not a car level"),
