@@ -1,6 +1,7 @@
 // Whole-agent checkpoints: networks, optimisers, lambda and its window, RNG, noise state, counters,
 // observation statistics and (optionally) the replay buffer. Written atomically; every field is tagged
 // so that a foreign or corrupt file is rejected with the file and field named.
+#include <cmath>
 #include <sstream>
 
 #include "agents/actor_critic_agent.h"
@@ -89,6 +90,12 @@ void ActorCriticAgent::save(const std::string& path, bool with_replay) const {
   if (lagrange_.delayed()) {   // only then: other agents' files stay byte for byte as before
     w.tag("lambda_start");
     w.i64(lagrange_.held_steps_);
+  }
+  if (lagrange_.adam()) {
+    w.tag("lambda_adam");
+    w.f64(lagrange_.adam_m_);
+    w.f64(lagrange_.adam_v_);
+    w.i64(lagrange_.adam_t_);
   }
   w.tag("rng");
   const Rng::State rs = rng_.state();
@@ -195,6 +202,18 @@ void ActorCriticAgent::load(const std::string& path) {
     r.tag("lambda_start");
     next.lagrange_.held_steps_ = r.i64("lambda_start");
     if (next.lagrange_.held_steps_ < 0) r.fail("lambda_start", "negative held step count");
+  }
+  if (next.lagrange_.adam() != r.next_is("lambda_adam"))
+    r.fail("lambda_adam", std::string("the checkpoint ") + (r.next_is("lambda_adam") ? "holds" : "lacks") +
+                              " Adam's multiplier moments, the config's lambda.mode " +
+                              (next.lagrange_.adam() ? "is adam" : "is not adam"));
+  if (next.lagrange_.adam()) {
+    r.tag("lambda_adam");
+    next.lagrange_.adam_m_ = r.f64("lambda_adam");
+    next.lagrange_.adam_v_ = r.f64("lambda_adam");
+    next.lagrange_.adam_t_ = r.i64("lambda_adam");
+    if (!(next.lagrange_.adam_v_ >= 0.0) || next.lagrange_.adam_t_ < 0 || !std::isfinite(next.lagrange_.adam_m_))
+      r.fail("lambda_adam", "corrupt Adam multiplier state");
   }
   r.tag("rng");
   Rng::State rs;

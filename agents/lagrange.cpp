@@ -1,12 +1,14 @@
 #include "agents/lagrange.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace usc {
 
 void Lagrange::init(const LagrangeConfig& c) {
   cfg_ = c;
   pid_ = c.mode == "pid";
+  adam_ = c.mode == "adam";
   lambda_ = c.lambda0;
   ring_.assign(static_cast<size_t>(std::max(1, c.window)), 0.0);
   count_ = pos_ = 0;
@@ -20,6 +22,8 @@ void Lagrange::init(const LagrangeConfig& c) {
   epoch_cost_ = 0.0;
   epoch_episodes_ = 0;
   held_steps_ = 0;
+  adam_m_ = adam_v_ = 0.0;
+  adam_t_ = 0;
 }
 
 void Lagrange::init(double lambda0, double lr, double lambda_max, double cost_limit, int window) {
@@ -42,6 +46,17 @@ double Lagrange::mean_cost() const {
 
 void Lagrange::update(double jbar) {
   const double delta = jbar - cfg_.cost_limit;
+  if (adam_) {   // torch.optim.Adam's update with its defaults, on d(-lambda delta)/d lambda = -delta
+    constexpr double b1 = 0.9, b2 = 0.999, eps = 1e-8;
+    const double g = -delta;
+    ++adam_t_;
+    adam_m_ = b1 * adam_m_ + (1.0 - b1) * g;
+    adam_v_ = b2 * adam_v_ + (1.0 - b2) * g * g;
+    const double m_hat = adam_m_ / (1.0 - std::pow(b1, static_cast<double>(adam_t_)));
+    const double v_hat = adam_v_ / (1.0 - std::pow(b2, static_cast<double>(adam_t_)));
+    lambda_ = std::clamp(lambda_ - cfg_.lr * m_hat / (std::sqrt(v_hat) + eps), 0.0, cfg_.lambda_max);
+    return;
+  }
   if (!pid_) {
     lambda_ = std::clamp(lambda_ + cfg_.lr * delta, 0.0, cfg_.lambda_max);
     return;

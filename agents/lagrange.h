@@ -9,6 +9,9 @@
 //           lambda = clip(kp P + I + kd max(0, D), 0, lambda_max).
 //           The integral alone is plain ascent; P reacts at once and damps the overshoot that makes
 //           plain ascent oscillate, D brakes on a rising cost before the violation builds up.
+//   adam:   OmniSafe's default (omnisafe/common/lagrange.py): torch's Adam (beta 0.9 / 0.999, eps 1e-8)
+//           at rate lr on the loss -lambda (Jbar_C - chi), then lambda clipped to [0, lambda_max]. Its
+//           step is about lr whatever the size of the violation, where ascent's and PID's scale with it.
 // When the update runs (agent.lambda.epoch_steps): 0 = at every episode end, with Jbar_C the mean of
 // the last `window` episodes; N > 0 = once per N env steps, with Jbar_C the mean of the episodes that
 // ended in those N steps (no update when none did), as on-policy safe-RL libraries do per epoch.
@@ -44,6 +47,7 @@ class Lagrange {
   double mean_cost() const;        // Jbar_C of the last `window` episodes; 0 before the first episode
   int episodes() const { return count_; }
   bool pid() const { return pid_; }
+  bool adam() const { return adam_; }   // checkpoints then store the moments (block lambda_adam)
   bool per_epoch() const { return cfg_.epoch_steps > 0; }
   // True when the state has more than the plain per-episode ascent's (checkpoints store it then).
   bool has_extended_state() const { return pid_ || per_epoch(); }
@@ -63,11 +67,13 @@ class Lagrange {
   double epoch_cost_ = 0.0;          // sum of the costs of the episodes ended in it
   int epoch_episodes_ = 0;
   int64_t held_steps_ = 0;           // env steps seen while held (stops counting at start_steps)
+  double adam_m_ = 0.0, adam_v_ = 0.0;   // Adam's moments of the gradient -(Jbar_C - chi)
+  int64_t adam_t_ = 0;                   // Adam steps taken
 
  private:
   void update(double jbar);
   LagrangeConfig cfg_;
-  bool pid_ = false;
+  bool pid_ = false, adam_ = false;
 };
 
 }  // namespace usc

@@ -257,5 +257,42 @@ TEST(Lagrange, TheHeldStepCountSurvivesAnAgentCheckpointAndAMismatchIsOneClearEr
   std::filesystem::remove(path);
 }
 
+TEST(Lagrange, AdamMomentsSurviveAnAgentCheckpointAndAMismatchIsOneClearError) {
+  const std::string path = ::testing::TempDir() + "/usc_lagrange_adam.bin";
+  const float obs[3] = {0.1f, 0.2f, 0.3f}, act[1] = {0.5f};
+  AgentConfig cfg = small_config("adam", 0);
+  cfg.lambda_lr = 0.01;
+  ActorCriticAgent a(cfg, 7), b(cfg, 7);
+  const double costs[] = {40, 3, 9, 0, 0, 0};
+  for (int i = 0; i < 3; ++i) {
+    a.store(obs, act, 0.f, 0.f, obs, false);
+    a.end_episode(costs[i]);
+  }
+  a.save(path, false);
+  b.load(path);
+  for (int i = 3; i < 6; ++i) {
+    for (ActorCriticAgent* x : {&a, &b}) x->end_episode(costs[i]);
+    EXPECT_EQ(a.lambda(), b.lambda()) << "episode " << i << ": the moments were restored";
+  }
+  EXPECT_GT(a.lambda(), 0.0);
+  ActorCriticAgent plain(small_config("ascent", 0), 7);
+  try {
+    plain.load(path);
+    ADD_FAILURE() << "an ascent agent loaded an Adam checkpoint";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("lambda_adam: the checkpoint holds Adam's multiplier moments, the config's "
+                                         "lambda.mode is not adam"), std::string::npos) << e.what();
+  }
+  plain.save(path, false);
+  try {
+    b.load(path);
+    ADD_FAILURE() << "an Adam agent loaded a checkpoint without the moments";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("lacks Adam's multiplier moments, the config's lambda.mode is adam"),
+              std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace usc

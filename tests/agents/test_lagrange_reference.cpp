@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <numeric>
 
@@ -44,6 +45,51 @@ TEST(Lagrange, ClampsAtZeroAndAtTheMaximum) {
   EXPECT_EQ(l.lambda(), 0.3);
   l.end_episode(5.0);   // exactly at the limit: no change
   EXPECT_EQ(l.lambda(), 0.3);
+}
+
+// lambda.mode adam against torch.optim.Adam written out (defaults beta1 0.9, beta2 0.999, eps 1e-8, no weight
+// decay) on OmniSafe's loss -lambda (Jbar_C - chi), followed by its clamp_(0, upper_bound).
+TEST(Lagrange, AdamModeIsTorchsAdamOnOmniSafesLoss) {
+  LagrangeConfig c;
+  c.mode = "adam";
+  c.lambda0 = 0.001;   // OmniSafe's lagrangian_multiplier_init
+  c.lr = 0.001;        // its DDPGLag lambda_lr
+  c.lambda_max = 0.005;
+  c.cost_limit = 25.0;
+  c.window = 1;
+  Lagrange l;
+  l.init(c);
+  double lambda = 0.001, m = 0, v = 0;
+  int t = 0, capped = 0;
+  const double costs[] = {700, 120, 30, 26, 25.5, 200, 90, 80, 60, 50, 40, 10, 0, 0, 0, 0, 0};
+  for (double cost : costs) {
+    const double g = -(cost - 25.0);
+    ++t;
+    m = 0.9 * m + 0.1 * g;
+    v = 0.999 * v + 0.001 * g * g;
+    const double mh = m / (1 - std::pow(0.9, t)), vh = v / (1 - std::pow(0.999, t));
+    lambda = std::min(std::max(lambda - 0.001 * mh / (std::sqrt(vh) + 1e-8), 0.0), 0.005);
+    l.end_episode(cost);
+    EXPECT_NEAR(l.lambda(), lambda, 1e-15) << "step " << t << ", cost " << cost;
+    capped += l.lambda() == 0.005;
+  }
+  EXPECT_GT(capped, 0) << "the sequence reaches the clamp";
+  // The first step is lr whatever the violation: 700 and 26 would move ascent by 67.5 and 0.01 (lr 0.1).
+  Lagrange a, b;
+  a.init(c);
+  b.init(c);
+  a.end_episode(700.0);
+  b.end_episode(26.0);
+  EXPECT_NEAR(a.lambda(), 0.002, 1e-12);
+  EXPECT_NEAR(b.lambda(), 0.002, 1e-12);
+  // Below the limit it falls by lr per update and stops at 0.
+  c.lambda0 = 0.0025;
+  Lagrange d;
+  d.init(c);
+  for (double want : {0.0015, 0.0005, 0.0, 0.0}) {
+    d.end_episode(0.0);
+    EXPECT_NEAR(d.lambda(), want, 1e-12);
+  }
 }
 
 }  // namespace
