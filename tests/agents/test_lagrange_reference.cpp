@@ -80,15 +80,15 @@ TEST(Lagrange, AdamModeIsTorchsAdamOnOmniSafesLoss) {
   b.init(c);
   a.end_episode(700.0);
   b.end_episode(26.0);
-  EXPECT_NEAR(a.lambda(), 0.002, 1e-12);
-  EXPECT_NEAR(b.lambda(), 0.002, 1e-12);
+  EXPECT_NEAR(a.lambda(), 0.002, 1e-10);   // lr |g| / (|g| + eps): 1e-11 short of lr at |g| = 1
+  EXPECT_NEAR(b.lambda(), 0.002, 1e-10);
   // Below the limit it falls by lr per update and stops at 0.
   c.lambda0 = 0.0025;
   Lagrange d;
   d.init(c);
   for (double want : {0.0015, 0.0005, 0.0, 0.0}) {
     d.end_episode(0.0);
-    EXPECT_NEAR(d.lambda(), want, 1e-12);
+    EXPECT_NEAR(d.lambda(), want, 1e-10);
   }
 }
 
