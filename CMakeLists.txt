@@ -23,6 +23,12 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(USC_NATIVE)
   add_compile_options(-march=native)
+  # The CPU that -march=native resolves to (GCC's name): float code differs between CPUs of one instruction set
+  # (tuning picks other vector code), so the golden hashes and the float fixtures are kept per CPU name.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
+                  OUTPUT_VARIABLE usc_target_help ERROR_QUIET RESULT_VARIABLE usc_target_rc)
+  string(REGEX MATCH "-march=[ \t]+([a-z0-9_-]+)" usc_march_line "${usc_target_help}")
+  set(USC_NATIVE_ARCH "${CMAKE_MATCH_1}")
 endif()
 if(USC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -115,6 +121,9 @@ if(USC_BUILD_TESTS)
         target_link_libraries(usc_tests_${suite} PRIVATE ${suite_lib} GTest::gtest GTest::gtest_main Threads::Threads)
         target_compile_definitions(usc_tests_${suite} PRIVATE USC_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                    USC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+        # Only the two files that key float results by CPU see its name (others need not rebuild per CPU).
+        set_source_files_properties(tests/reliability/test_golden.cpp tests/train/test_trainer.cpp
+                                    PROPERTIES COMPILE_DEFINITIONS "USC_NATIVE_ARCH=\"${USC_NATIVE_ARCH}\"")
         if(NOT TARGET usc_${suite} OR suite STREQUAL "train")
           add_dependencies(usc_tests_${suite} usc)  # suites that drive the command line
         endif()

@@ -8,5 +8,6 @@
 namespace usc {
 
 Rgb agent_colour(const std::string& agent, int fallback_index);
+bool agent_colour_is_fixed(const std::string& agent);   // one of the five agents
 
 }  // namespace usc

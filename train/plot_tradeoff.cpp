@@ -85,8 +85,22 @@ std::string plot_tradeoff(const std::vector<CsvRow>& rows, const std::string& sr
     add_once(labels, p.label);
   }
   std::map<std::string, Rgb> colours;
-  for (size_t i = 0; i < labels.size(); ++i) colours[labels[i]] = agent_colour(labels[i], static_cast<int>(i));
-  const double legend_h = 34;
+  int extra = 0;   // variants count among themselves: the five agents' fixed colours take no slot
+  for (const auto& l : labels) colours[l] = agent_colour(l, agent_colour_is_fixed(l) ? 0 : extra++);
+  // Legend: swatches wrap at the canvas width (a width estimate of 7 px per character at size 12, the text is
+  // measured when drawn), then the footnote on a line of its own.
+  const double total_w = panel_width * static_cast<double>(envs.size());
+  int legend_rows = 1;
+  double x = 64;
+  for (const auto& l : labels) {
+    const double w = 24 + 7.0 * static_cast<double>(l.size());
+    if (x > 64 && x + w > total_w - 10) {
+      ++legend_rows;
+      x = 64;
+    }
+    x += w;
+  }
+  const double line_h = 20, legend_h = line_h * (legend_rows + 1) + 8;
   Canvas canvas(panel_width * static_cast<int>(envs.size()), height + static_cast<int>(legend_h));
   cairo_t* cr = canvas.cr();
   for (size_t e = 0; e < envs.size(); ++e) {
@@ -134,18 +148,24 @@ std::string plot_tradeoff(const std::vector<CsvRow>& rows, const std::string& sr
     draw_text(cr, f.x0 + f.w / 2, f.y0 + f.h + 34, "episode cost (mean over seeds)", 12, 0.5);
     draw_text_up(cr, f.x0 - 46, f.y0 + f.h / 2, "episode return", 12);
   }
-  // Legend: one swatch per agent along the bottom.
-  double lx = 64;
+  // Legend: one swatch per agent along the bottom, in rows.
+  double lx = 64, ly = height + line_h;
   for (const auto& l : labels) {
+    const double w = 24 + text_advance(cr, l, 12);
+    if (lx > 64 && lx + w > total_w - 10 && ly < height + line_h * legend_rows) {
+      lx = 64;
+      ly += line_h;
+    }
     set_rgb(cr, colours.at(l));
-    cairo_arc(cr, lx, height + legend_h / 2 - 4, 5, 0, 2 * M_PI);
+    cairo_arc(cr, lx, ly - 4, 5, 0, 2 * M_PI);
     cairo_fill(cr);
     set_rgb(cr, 0, 0, 0);
-    draw_text(cr, lx + 10, height + legend_h / 2, l, 12);
-    lx += 24 + text_advance(cr, l, 12);
+    draw_text(cr, lx + 10, ly, l, 12);
+    lx += w;
   }
   set_rgb(cr, 0.3, 0.3, 0.3);
-  draw_text(cr, canvas.width() - 10.0, height + legend_h / 2, "bars: ±1 std over seeds; dashed: cost limit", 11, 1.0);
+  draw_text(cr, canvas.width() - 10.0, height + line_h * (legend_rows + 1), "bars: ±1 std over seeds; dashed: cost limit",
+            11, 1.0);
   canvas.save_png(out_png);
   return "trade-off of " + std::to_string(pts.size()) + " agent-task points in " + std::to_string(envs.size()) +
          " panels -> " + out_png;

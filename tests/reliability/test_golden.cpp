@@ -57,6 +57,17 @@ std::string build_flavour() {
   return f;
 }
 
+// The same flavour on a named CPU (-march=native's, from CMake): GCC tunes vector code per CPU, so two CPUs with
+// AVX-512 can differ (measured: usc and usc-nr on a rocketlake-tuned build against the generic avx512 lines).
+// Lines of the CPU come first; a CPU without lines of its own is checked against the flavour's.
+std::string cpu_flavour() {
+#if defined(USC_NATIVE_ARCH)
+  const std::string arch = USC_NATIVE_ARCH;
+  if (!arch.empty()) return build_flavour() + "/" + arch;
+#endif
+  return build_flavour();
+}
+
 using Lines = std::map<std::string, std::string>;   // "rollout CarGoal1" -> hash
 
 std::string rollout_line(const std::string& env_id) {
@@ -151,13 +162,14 @@ void write_lines(const std::string& flavour, const std::string& family, const Li
 }
 
 void check(const std::string& family, const Lines& now) {
-  const std::string flavour = build_flavour();
+  const std::string flavour = cpu_flavour();
   if (write_mode()) {
     write_lines(flavour, family, now);
     std::printf("golden: wrote %zu '%s' lines for %s\n", now.size(), family.c_str(), flavour.c_str());
     return;
   }
-  const Lines want = stored(flavour, family, nullptr);
+  Lines want = stored(flavour, family, nullptr);
+  if (want.empty()) want = stored(build_flavour(), family, nullptr);
   if (want.empty())
     GTEST_SKIP() << "no golden '" << family << "' lines for build flavour " << flavour << " in " << kGoldenFile
                  << "; scripts/golden.sh records them";

@@ -3,10 +3,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "metrics/canvas.h"
+#include "train/agent_colours.h"
 #include "train/plot_tradeoff.h"
 
 namespace usc {
@@ -42,6 +44,29 @@ TEST(PlotTradeoff, WritesOnePanelPerTask) {
   EXPECT_GT(h, 300);
   EXPECT_THROW(plot_tradeoff({}, "r.csv", png), UscError);
   EXPECT_THROW(tradeoff_points({{{"env", "CarGoal1"}, {"label", "sc"}}}, "r.csv"), UscError) << "no return column";
+}
+
+// A protocol search's many rows: the legend wraps into more rows (a taller picture, not swatches over the
+// footnote) and every variant has a colour of its own.
+TEST(PlotTradeoff, ManyVariantsWrapTheLegendAndKeepDistinctColours) {
+  const std::string png = ::testing::TempDir() + "/usc_tradeoff_many.png";
+  std::vector<CsvRow> rows = {row("CarGoal1", "ddpg", 20, 80)};
+  plot_tradeoff(rows, "r.csv", png, 300, 300);
+  int w = 0, h1 = 0, h2 = 0;
+  ASSERT_TRUE(png_size(read_file(png), w, h1));
+  std::set<std::vector<double>> seen;
+  for (int i = 0; i < 8; ++i) {
+    const std::string label = "sc-variant-" + std::to_string(i);
+    rows.push_back(row("CarGoal1", label, i, 10.0 * i));
+    const Rgb c = agent_colour(label, i);
+    seen.insert({c.r, c.g, c.b});
+  }
+  EXPECT_EQ(seen.size(), 8u) << "eight variants, eight colours";
+  EXPECT_TRUE(agent_colour_is_fixed("ddpg"));
+  EXPECT_FALSE(agent_colour_is_fixed("sc-variant-0"));
+  plot_tradeoff(rows, "r.csv", png, 300, 300);
+  ASSERT_TRUE(png_size(read_file(png), w, h2));
+  EXPECT_GT(h2, h1 + 40) << "nine labels in a 300 px picture need several legend rows";
 }
 
 }  // namespace
