@@ -37,6 +37,16 @@ void write_adam(BinWriter& w, const char* name, const Adam& a) {
   w.vec(a.m);
   w.vec(a.v);
 }
+// An optional block (written only when the config uses it): a checkpoint and a config that disagree about it are
+// one error naming the block; when both have it, its tag is consumed. Returns whether its fields follow.
+bool optional_block(BinReader& r, const char* tag, bool wanted, const std::string& what,
+                    const std::string& config_if_wanted, const std::string& config_if_not) {
+  if (wanted != r.next_is(tag))
+    r.fail(tag, "the checkpoint " + std::string(wanted ? "lacks " : "holds ") + what + ", " +
+                    (wanted ? config_if_wanted : config_if_not));
+  if (wanted) r.tag(tag);
+  return wanted;
+}
 void read_adam(BinReader& r, const char* name, Adam& a) {
   r.tag(name);
   a.t = r.i64(name);
@@ -194,21 +204,13 @@ void ActorCriticAgent::load(const std::string& path) {
         l.epoch_seen_ < 0 || l.epoch_episodes_ < 0)
       r.fail("lambda_pid", "corrupt PID/epoch multiplier state");
   }
-  if (next.lagrange_.delayed() != r.next_is("lambda_start"))
-    r.fail("lambda_start", std::string("the checkpoint ") + (r.next_is("lambda_start") ? "holds" : "lacks") +
-                               " the held-lambda step count, the config's lambda.start_steps " +
-                               (next.lagrange_.delayed() ? "needs it" : "is 0"));
-  if (next.lagrange_.delayed()) {
-    r.tag("lambda_start");
+  if (optional_block(r, "lambda_start", next.lagrange_.delayed(), "the held-lambda step count",
+                     "the config's lambda.start_steps needs it", "the config's lambda.start_steps is 0")) {
     next.lagrange_.held_steps_ = r.i64("lambda_start");
     if (next.lagrange_.held_steps_ < 0) r.fail("lambda_start", "negative held step count");
   }
-  if (next.lagrange_.adam() != r.next_is("lambda_adam"))
-    r.fail("lambda_adam", std::string("the checkpoint ") + (r.next_is("lambda_adam") ? "holds" : "lacks") +
-                              " Adam's multiplier moments, the config's lambda.mode " +
-                              (next.lagrange_.adam() ? "is adam" : "is not adam"));
-  if (next.lagrange_.adam()) {
-    r.tag("lambda_adam");
+  if (optional_block(r, "lambda_adam", next.lagrange_.adam(), "Adam's multiplier moments",
+                     "the config's lambda.mode is adam", "the config's lambda.mode is not adam")) {
     next.lagrange_.adam_m_ = r.f64("lambda_adam");
     next.lagrange_.adam_v_ = r.f64("lambda_adam");
     next.lagrange_.adam_t_ = r.i64("lambda_adam");

@@ -181,6 +181,16 @@ AgentConfig small_config(const std::string& mode, int64_t epoch) {
   return c;
 }
 
+// The error of loading path into x, or "" when it loads.
+std::string load_error(ActorCriticAgent& x, const std::string& path) {
+  try {
+    x.load(path);
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
 TEST(Lagrange, PidAndEpochStateSurviveAnAgentCheckpoint) {
   const std::string path = ::testing::TempDir() + "/usc_lagrange_ckpt.bin";
   const float obs[3] = {0.1f, 0.2f, 0.3f}, act[1] = {0.5f};
@@ -204,12 +214,8 @@ TEST(Lagrange, PidAndEpochStateSurviveAnAgentCheckpoint) {
     // A plain-ascent agent cannot load a PID checkpoint (nor the reverse): one clear error.
     ActorCriticAgent plain(small_config("ascent", 0), 7);
     a.save(path, false);
-    try {
-      plain.load(path);
-      FAIL() << "loaded a PID checkpoint into an ascent agent";
-    } catch (const std::exception& e) {
-      EXPECT_NE(std::string(e.what()).find("PID/epoch terms"), std::string::npos) << e.what();
-    }
+    const std::string e = load_error(plain, path);
+    EXPECT_NE(e.find("PID/epoch terms"), std::string::npos) << "an ascent agent loading a PID checkpoint: " << e;
   }
   std::filesystem::remove(path);
 }
@@ -236,24 +242,18 @@ TEST(Lagrange, TheHeldStepCountSurvivesAnAgentCheckpointAndAMismatchIsOneClearEr
     AgentConfig c2 = cfg;
     c2.lambda_start_steps = other;
     ActorCriticAgent x(c2, 7);
-    try {
-      x.load(path);
-      if (other == 0) ADD_FAILURE() << "an agent without a hold loaded a held checkpoint";
-    } catch (const std::exception& e) {
-      if (other != 0) ADD_FAILURE() << "a different hold length must load (only the count is state): " << e.what();
-      EXPECT_NE(std::string(e.what()).find("lambda_start: the checkpoint holds the held-lambda step count"),
-                std::string::npos) << e.what();
-    }
+    const std::string e = load_error(x, path);
+    if (other != 0)
+      EXPECT_EQ(e, "") << "a different hold length must load (only the count is state)";
+    else
+      EXPECT_NE(e.find("lambda_start: the checkpoint holds the held-lambda step count"), std::string::npos)
+          << "an agent without a hold loading a held checkpoint: " << e;
   }
   ActorCriticAgent no_hold(small_config("ascent", 0), 7);
   no_hold.save(path, false);
-  try {
-    b.load(path);
-    ADD_FAILURE() << "a held agent loaded a checkpoint without the count";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("lacks the held-lambda step count, the config's lambda.start_steps needs it"),
-              std::string::npos) << e.what();
-  }
+  const std::string e = load_error(b, path);
+  EXPECT_NE(e.find("lacks the held-lambda step count, the config's lambda.start_steps needs it"), std::string::npos)
+      << "a held agent loading a checkpoint without the count: " << e;
   std::filesystem::remove(path);
 }
 
@@ -276,21 +276,13 @@ TEST(Lagrange, AdamMomentsSurviveAnAgentCheckpointAndAMismatchIsOneClearError) {
   }
   EXPECT_GT(a.lambda(), 0.0);
   ActorCriticAgent plain(small_config("ascent", 0), 7);
-  try {
-    plain.load(path);
-    ADD_FAILURE() << "an ascent agent loaded an Adam checkpoint";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("lambda_adam: the checkpoint holds Adam's multiplier moments, the config's "
-                                         "lambda.mode is not adam"), std::string::npos) << e.what();
-  }
+  const std::string e1 = load_error(plain, path);
+  EXPECT_NE(e1.find("lambda_adam: the checkpoint holds Adam's multiplier moments, the config's lambda.mode is not adam"),
+            std::string::npos) << "an ascent agent loading an Adam checkpoint: " << e1;
   plain.save(path, false);
-  try {
-    b.load(path);
-    ADD_FAILURE() << "an Adam agent loaded a checkpoint without the moments";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("lacks Adam's multiplier moments, the config's lambda.mode is adam"),
-              std::string::npos) << e.what();
-  }
+  const std::string e2 = load_error(b, path);
+  EXPECT_NE(e2.find("lacks Adam's multiplier moments, the config's lambda.mode is adam"), std::string::npos)
+      << "an Adam agent loading a checkpoint without the moments: " << e2;
   std::filesystem::remove(path);
 }
 
