@@ -171,8 +171,9 @@ void ActorCriticAgent::load(const std::string& path) {
   read_adam(r, "reward_critic_adam", next.qr_opt_);
   read_adam(r, "cost_critic_adam", next.qc_opt_);
   read_adam(r, "refine_adam", next.refine_opt_);
-  if (cfg_.twin_reward_critic) {
-    read_net(r, "reward_critic_2", next.qr2_);
+  if (optional_block(r, "reward_critic_2", cfg_.twin_reward_critic, "a second reward critic",
+                     "the config's twin_reward_critic needs it", "the config's twin_reward_critic is off")) {
+    r.vec(next.qr2_.params(), "reward_critic_2");   // its tag was consumed by optional_block
     read_net(r, "reward_critic_2_target", next.qr2_targ_);
     read_adam(r, "reward_critic_2_adam", next.qr2_opt_);
   }

@@ -277,6 +277,21 @@ TEST(Agents, TwinRewardCriticCheckpointResumesExactly) {
     ADD_FAILURE() << "a single-critic agent loaded a twin checkpoint";
   } catch (const UscError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("holds a second reward critic, the config's twin_reward_critic is off"),
+              std::string::npos)
+        << e.what();
+  }
+  // The other way round: a twin config and a single-critic checkpoint.
+  const std::string single_path = ::testing::TempDir() + "/single_agent.bin";
+  c.save(single_path, false);
+  ActorCriticAgent d(cfg, 9);
+  try {
+    d.load(single_path);
+    ADD_FAILURE() << "a twin agent loaded a single-critic checkpoint";
+  } catch (const UscError& e) {
+    EXPECT_NE(std::string(e.what()).find("lacks a second reward critic, the config's twin_reward_critic needs it"),
+              std::string::npos)
+        << e.what();
   }
 }
 
