@@ -1,5 +1,5 @@
 # The protocol of the Table 1 runs (issue 17, docs/results.md "Table 1 on five tasks"): usc train --config
-# configs/table1.yaml, layered over the embedded defaults. NOT configs/paper.yaml: no protocol of the ten-stage
+# configs/table1.yaml, layered over the embedded defaults. NOT configs/paper.yaml: no protocol of the eleven-stage
 # search passes the issue's acceptance (SC's cost <= 1/2 DDPG's with >= 1/2 its return, CarGoal1 and CarGoal2),
 # and by the rule fixed before the search paper.yaml is only shipped for one that does. This is the search's
 # best measured row by a rule stated before the five-agent runs: of the rows that keep half of DDPG's return on
