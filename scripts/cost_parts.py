@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""What a sweep's evaluation cost is made of: per env and row, the mean per-episode cost parts and goals.
+
+Reads each item's `runs/<id>/run/eval.csv` (the per-episode rows `usc eval` writes: return, cost, length, goals
+and one `cost_<part>` column per constrained group). The parts are the raw per-step values summed over the
+episode (hazards graded by depth, as the hazard field gives them; contacts counted per touching object), while
+the episode cost of an indicator level counts the steps where any part is > 0: the parts say which objects the
+agents run into, not how the cost adds up. Means over episodes, then over seeds.
+
+    /usr/bin/python3 scripts/cost_parts.py SWEEP [SWEEP ...] [--out FILE.md]
+"""
+import argparse
+import csv
+import json
+import os
+import statistics as st
+import sys
+
+
+def episode_means(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return None
+    keys = ["cost", "goals"] + [k for k in rows[0] if k.startswith("cost_")]
+    return {k: st.mean(float(r[k]) for r in rows) for k in keys}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("sweeps", nargs="+")
+    p.add_argument("--out")
+    a = p.parse_args()
+    groups, order = {}, []
+    for sw in a.sweeps:
+        with open(os.path.join(sw, "manifest.json")) as f:
+            items = json.load(f)["items"]
+        for it in items:
+            path = os.path.join(sw, "runs", it["id"], "run", "eval.csv")
+            if not os.path.exists(path):
+                continue
+            m = episode_means(path)
+            if m is None:
+                continue
+            key = (it["env"], it["label"])
+            if key not in groups:
+                groups[key] = []
+                order.append(key)
+            groups[key].append(m)
+    if not groups:
+        sys.exit("cost_parts: no item has an eval.csv yet (run the sweep first)")
+    parts = sorted({k for ms in groups.values() for m in ms for k in m if k.startswith("cost_")})
+    lines = ["| env | row | seeds | goals | cost | " + " | ".join(parts) + " |",
+             "|---|---|---:|---:|---:|" + "---:|" * len(parts)]
+    for env, label in order:
+        ms = groups[(env, label)]
+        cell = lambda k: "%.1f" % st.mean(m[k] for m in ms) if all(k in m for m in ms) else "–"
+        lines.append("| %s | %s | %d | %s | %s | %s |" % (env, label, len(ms), cell("goals"), cell("cost"),
+                                                          " | ".join(cell(k) for k in parts)))
+    text = "\n".join(lines) + "\n"
+    if a.out:
+        with open(a.out + ".tmp", "w") as f:
+            f.write(text)
+        os.replace(a.out + ".tmp", a.out)
+    print(text, end="")
+
+
+if __name__ == "__main__":
+    main()
