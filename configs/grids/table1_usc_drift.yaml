@@ -7,6 +7,10 @@
 #   usc-hinge: the per-sample term stops at -1 in z units (agent.usc.penalty_margin 1, docs/agents.md);
 #   usc-floor: the bootstrap target uses max(0, Qbar_C) (agent.cost_target_floor, as stage 11 used for SC).
 # Same protocol and seeds as Table 1's CarGoal1 rows (10-12), so each seed pairs with Table 1's usc row.
+# Correction after the runs: the hinge at margin 1 is already in the embedded training defaults
+# (train/config/default_config.cpp; docs/agents.md "Decision"), so usc-hinge repeats Table 1's usc rows. Its runs
+# are identical to them in every learning metric and in the evaluation (only timings differ): a determinism check
+# across two sweep folders and two days. usc-floor (the floor on top of the hinge) is the diagnostic.
 name: table1-usc-drift
 config: ../table1.yaml
 envs: [CarGoal1]
