@@ -32,7 +32,7 @@ def test_central_differences_match_the_analytic_gradient():
     np.testing.assert_allclose(g, want, atol=1e-8)
 
 
-def test_a_sweep_row_reads_lambda_and_matches_its_own_critics(trained_run, tmp_path):
+def test_a_sweep_row_reads_lambda_and_is_deterministic(trained_run, tmp_path):
     # A one-item sweep whose run is the shared tiny SC run (200 steps on CarGoal1).
     sweep = tmp_path / "sw"
     run = sweep / "runs" / "x" / "run"
