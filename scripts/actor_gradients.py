@@ -23,6 +23,8 @@ import numpy as np
 
 import usc_testbed as usc
 
+from report_out import emit   # scripts/report_out.py (this folder is on sys.path when run)
+
 
 def final_lambda(run_dir):
     with open(os.path.join(run_dir, "progress.csv")) as f:
@@ -101,12 +103,7 @@ def main():
             continue
         g = groups[label]
         lines.append(f"| {label} | {len(g)} | " + " | ".join(fmt % st.mean(x[k] for x in g) for k, _, fmt in cols) + " |")
-    text = "\n".join(lines) + "\n"
-    if a.out:
-        with open(a.out + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(a.out + ".tmp", a.out)
-    print(text, end="")
+    emit("\n".join(lines) + "\n", a.out)
 
 
 if __name__ == "__main__":

@@ -16,6 +16,8 @@ import os
 import statistics as st
 import sys
 
+from report_out import emit   # scripts/report_out.py (this folder is on sys.path when run)
+
 
 def episode_means(path):
     with open(path) as f:
@@ -57,12 +59,7 @@ def main():
         cell = lambda k: "%.1f" % st.mean(m[k] for m in ms) if all(k in m for m in ms) else "–"
         lines.append("| %s | %s | %d | %s | %s | %s |" % (env, label, len(ms), cell("goals"), cell("cost"),
                                                           " | ".join(cell(k) for k in parts)))
-    text = "\n".join(lines) + "\n"
-    if a.out:
-        with open(a.out + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(a.out + ".tmp", a.out)
-    print(text, end="")
+    emit("\n".join(lines) + "\n", a.out)
 
 
 if __name__ == "__main__":

@@ -23,6 +23,8 @@ import os
 import statistics as st
 import sys
 
+from report_out import emit   # scripts/report_out.py (this folder is on sys.path when run)
+
 
 def mean_std(v):
     return (st.mean(v), st.stdev(v) if len(v) > 1 else 0.0)
@@ -97,13 +99,7 @@ def main():
             qc = f"{st.mean(x[5] for x in crit):.2f}" if crit else "–"
             lines.append(f"| {env} | {label} | {len(g)} | {ret[0]:.2f} ± {ret[1]:.2f} | {cost[0]:.1f} ± {cost[1]:.1f} | "
                          f"{lam} | {obj} | {qc} | {c_ok} | {r_ok} | {verdict} |")
-    text = "\n".join(lines) + "\n"
-    if args.out:
-        tmp = args.out + ".tmp"
-        with open(tmp, "w") as f:
-            f.write(text)
-        os.replace(tmp, args.out)
-    print(text, end="")
+    emit("\n".join(lines) + "\n", args.out)
 
 
 if __name__ == "__main__":
