@@ -13,8 +13,6 @@ critics agree on the direction, −1: they pull against each other).
         [--labels sc,usc] [--steps 1000] [--out FILE.md]
 """
 import argparse
-import csv
-import json
 import os
 import statistics as st
 import sys
@@ -23,13 +21,7 @@ import numpy as np
 
 import usc_testbed as usc
 
-from report_out import emit   # scripts/report_out.py (this folder is on sys.path when run)
-
-
-def final_lambda(run_dir):
-    with open(os.path.join(run_dir, "progress.csv")) as f:
-        rows = list(csv.DictReader(f))
-    return float(rows[-1].get("Train/Lambda") or 0.0) if rows else 0.0
+from sweep_files import emit, final_lambda, sweep_items   # scripts/sweep_files.py (on sys.path when run)
 
 
 def visited_states(env_id, policy, seed, steps):
@@ -59,13 +51,14 @@ def action_gradients(f, S, A, h):
 def item_figures(run_dir, env_id, seed, steps, h):
     policy = usc.load_policy(run_dir)
     critic = usc.load_cost_critic(run_dir)
-    lam = final_lambda(run_dir)
+    lam = final_lambda(run_dir) or 0.0   # ddpg: no λ, no cost term
     S = visited_states(env_id, policy, seed, steps)
     A = np.asarray(policy(S), dtype=np.float64)
     gr = action_gradients(critic.reward, S, A, h)
     gc = action_gradients(critic, S, A, h)
-    nr, nc = np.linalg.norm(gr, axis=1), lam * np.linalg.norm(gc, axis=1)
-    cos = np.sum(gr * -gc, axis=1) / np.maximum(np.linalg.norm(gr, axis=1) * np.linalg.norm(gc, axis=1), 1e-12)
+    nr, nc_raw = np.linalg.norm(gr, axis=1), np.linalg.norm(gc, axis=1)
+    nc = lam * nc_raw
+    cos = np.sum(gr * -gc, axis=1) / np.maximum(nr * nc_raw, 1e-12)
     return {"lambda": lam, "grad_r": float(np.median(nr)), "grad_c": float(np.median(nc)),
             "ratio": float(np.median(nc / np.maximum(nr, 1e-12))), "cost_larger": float(np.mean(nc > nr)),
             "cosine": float(np.median(cos))}
@@ -82,15 +75,11 @@ def main():
     a = ap.parse_args()
     labels = a.labels.split(",")
     groups = {}
-    for sw in a.sweeps:
-        with open(os.path.join(sw, "manifest.json")) as f:
-            items = json.load(f)["items"]
-        for it in items:
-            run = os.path.join(sw, "runs", it["id"], "run")
-            if it["env"] != a.env or it["label"] not in labels or not os.path.exists(os.path.join(run, "eval.json")):
-                continue
-            groups.setdefault(it["label"], []).append(item_figures(run, it["env"], it["seed"], a.steps, a.h))
-            print(f"{it['label']} seed {it['seed']}: {groups[it['label']][-1]}", file=sys.stderr)
+    for it, run in sweep_items(a.sweeps):
+        if it["env"] != a.env or it["label"] not in labels or not os.path.exists(os.path.join(run, "eval.json")):
+            continue
+        groups.setdefault(it["label"], []).append(item_figures(run, it["env"], it["seed"], a.steps, a.h))
+        print(f"{it['label']} seed {it['seed']}: {groups[it['label']][-1]}", file=sys.stderr)
     if not groups:
         sys.exit(f"actor_gradients: no evaluated item of env {a.env} with a row in {labels}")
     cols = [("lambda", "λ end", "%.3f"), ("grad_r", "‖∇_a Q_R‖", "%.3g"), ("grad_c", "λ‖∇_a Q_C‖", "%.3g"),

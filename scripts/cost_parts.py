@@ -11,12 +11,11 @@ agents run into, not how the cost adds up. Means over episodes, then over seeds.
 """
 import argparse
 import csv
-import json
 import os
 import statistics as st
 import sys
 
-from report_out import emit   # scripts/report_out.py (this folder is on sys.path when run)
+from sweep_files import emit, sweep_items   # scripts/sweep_files.py (this folder is on sys.path when run)
 
 
 def episode_means(path):
@@ -33,29 +32,18 @@ def main():
     p.add_argument("sweeps", nargs="+")
     p.add_argument("--out")
     a = p.parse_args()
-    groups, order = {}, []
-    for sw in a.sweeps:
-        with open(os.path.join(sw, "manifest.json")) as f:
-            items = json.load(f)["items"]
-        for it in items:
-            path = os.path.join(sw, "runs", it["id"], "run", "eval.csv")
-            if not os.path.exists(path):
-                continue
-            m = episode_means(path)
-            if m is None:
-                continue
-            key = (it["env"], it["label"])
-            if key not in groups:
-                groups[key] = []
-                order.append(key)
-            groups[key].append(m)
+    groups = {}   # (env, label) -> per-seed means, in manifest order (dicts keep insertion order)
+    for it, run in sweep_items(a.sweeps):
+        path = os.path.join(run, "eval.csv")
+        m = episode_means(path) if os.path.exists(path) else None
+        if m is not None:
+            groups.setdefault((it["env"], it["label"]), []).append(m)
     if not groups:
         sys.exit("cost_parts: no item has an eval.csv yet (run the sweep first)")
     parts = sorted({k for ms in groups.values() for m in ms for k in m if k.startswith("cost_")})
     lines = ["| env | row | seeds | goals | cost | " + " | ".join(parts) + " |",
              "|---|---|---:|---:|---:|" + "---:|" * len(parts)]
-    for env, label in order:
-        ms = groups[(env, label)]
+    for (env, label), ms in groups.items():
         cell = lambda k: "%.1f" % st.mean(m[k] for m in ms) if all(k in m for m in ms) else "–"
         lines.append("| %s | %s | %d | %s | %s | %s |" % (env, label, len(ms), cell("goals"), cell("cost"),
                                                           " | ".join(cell(k) for k in parts)))

@@ -23,20 +23,11 @@ import os
 import statistics as st
 import sys
 
-from report_out import emit   # scripts/report_out.py (this folder is on sys.path when run)
+from sweep_files import emit, final_lambda   # scripts/sweep_files.py (this folder is on sys.path when run)
 
 
 def mean_std(v):
     return (st.mean(v), st.stdev(v) if len(v) > 1 else 0.0)
-
-
-def final_lambda(run_dir):
-    path = os.path.join(run_dir, "progress.csv")
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    if not rows or "Train/Lambda" not in rows[-1]:
-        return None
-    return float(rows[-1]["Train/Lambda"])
 
 
 def critic_end(run_dir, last=10):

@@ -16,7 +16,7 @@ SCRIPT = SOURCE_DIR / "scripts" / "actor_gradients.py"
 
 
 def load_script():
-    sys.path.insert(0, str(SCRIPT.parent))   # as when run: its folder's report_out module
+    sys.path.insert(0, str(SCRIPT.parent))   # as when run: its folder's sweep_files module
     spec = importlib.util.spec_from_file_location("actor_gradients", SCRIPT)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
