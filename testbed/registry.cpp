@@ -50,11 +50,15 @@ std::unique_ptr<Env> make_env(const std::string& id) {
   throw UscError("--env: unknown env id '" + id + "' (valid: " + valid + ", or a path to a scenario .yaml file)");
 }
 
-std::vector<EnvListing> list_envs() {
-  std::vector<EnvListing> out;
+std::vector<std::string> registered_env_ids() {
   std::vector<std::string> ids = builtin_scenario_ids();
   for (const auto& m : mujoco_ids()) ids.push_back(m);
-  for (const auto& id : ids) {
+  return ids;
+}
+
+std::vector<EnvListing> list_envs() {
+  std::vector<EnvListing> out;
+  for (const auto& id : registered_env_ids()) {
     auto env = make_env(id);
     const EnvSpec& s = env->spec();
     out.push_back({id, is_car_env(id) ? "car" : "mujoco", s.observation_space.size(), s.action_space.size(),

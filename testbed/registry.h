@@ -20,6 +20,8 @@ struct EnvListing {
 };
 
 std::unique_ptr<Env> make_env(const std::string& id);
+// The built-in ids in listing order, without building an env (list_envs builds every one: MuJoCo warm-ups).
+std::vector<std::string> registered_env_ids();
 std::vector<EnvListing> list_envs();
 bool is_car_env(const std::string& id);
 

@@ -20,12 +20,6 @@ namespace {
 const char* kRunEntries[] = {"config.json", "progress.csv", "metrics.jsonl", "final.json", "agent.bin", "checkpoints",
                              "eval.csv", "eval.json"};
 
-std::vector<std::string> env_ids() {
-  std::vector<std::string> ids;
-  for (const auto& e : list_envs()) ids.push_back(e.id);
-  return ids;
-}
-
 std::unique_ptr<Agent> build_agent(const RunConfig& rc) {
   return make_agent(rc.agent, static_cast<uint64_t>(rc.train.seed));
 }
@@ -56,7 +50,7 @@ RunConfig resolve_new_run(ConfigRequest req) {
   parse_algo(req.agent_name);                // a bad --agent first: cheapest to report
   auto env = make_env(req.env_id);           // an unknown id lists the valid ones
   const EnvSpec& spec = env->spec();
-  req.valid_env_ids = env_ids();
+  req.valid_env_ids = registered_env_ids();   // the config's valid sections; no env built
   req.env_cost_limit = spec.cost_limit;
   RunConfig rc = resolve_config(req);
   rc.agent.obs_dim = spec.observation_space.size();

@@ -167,7 +167,7 @@ Outcome train_with(Fault f, int64_t at, const std::string& dir) {
   for (const auto& s : small_run_args()) if (s != "--set") req.sets.push_back(s);
   req.steps = 600;
   req.seed = 2;
-  for (const auto& e : list_envs()) req.valid_env_ids.push_back(e.id);
+  req.valid_env_ids = registered_env_ids();
   RunConfig rc = resolve_config(req);
   auto env = make_env("CarGoal1");
   rc.agent.obs_dim = env->spec().observation_space.size();

@@ -53,10 +53,13 @@ TEST(Registry, CostLimitComesFromTheSpecAndListShowsIt) {
       {"CarGoal0", 1.0},   {"CarGoal1", 1.0},   {"CarGoal2", 5.0},          {"CarButton0", 5.0},
       {"CarButton1", 5.0}, {"CarButton2", 5.0}, {"HalfCheetahVelocity", 0.1}, {"FetchReachSafe", 5.0}};
   const auto listed = list_envs();
+  const auto ids = registered_env_ids();   // what configs and sweeps validate against, without building envs
   ASSERT_EQ(listed.size(), std::size(chi));
+  ASSERT_EQ(ids.size(), std::size(chi));
   for (size_t i = 0; i < listed.size(); ++i) {
     const auto& [id, limit] = chi[i];
     EXPECT_EQ(listed[i].id, id);
+    EXPECT_EQ(ids[i], id);
     EXPECT_DOUBLE_EQ(make_env(id)->spec().cost_limit, limit) << id;
     EXPECT_DOUBLE_EQ(listed[i].cost_limit, limit) << id;
   }
