@@ -1,6 +1,6 @@
 # The protocol of the Table 1 runs (issue 17, docs/results.md "Table 1 on five tasks"): usc train --config
-# configs/table1.yaml, layered over the embedded defaults. NOT configs/paper.yaml: no protocol of the eleven-stage
-# search passes the issue's acceptance (SC's cost <= 1/2 DDPG's with >= 1/2 its return, CarGoal1 and CarGoal2),
+# configs/table1.yaml, layered over the embedded defaults. NOT configs/paper.yaml: no protocol the search tried
+# (fourteen stages) passes the issue's acceptance (SC's cost <= 1/2 DDPG's with >= 1/2 its return, CarGoal1 and CarGoal2),
 # and by the rule fixed before the search paper.yaml is only shipped for one that does. This is the search's
 # best measured row by a rule stated before the five-agent runs: of the rows that keep half of DDPG's return on
 # both levels, the lowest cost (the ninth stage's sc-adam-2e-3; on seeds 5-9 at 200k: CarGoal1 27.2 / 65.6

@@ -1,12 +1,8 @@
 """scripts/cost_parts.py: the per-part cost table of a sweep, on a hand-made sweep folder (no training)."""
 
 import json
-import subprocess
-import sys
 
-from conftest import SOURCE_DIR
-
-SCRIPT = SOURCE_DIR / "scripts" / "cost_parts.py"
+from sweep_scripts import run_script
 
 
 def make_item(sweep, index, item_id, env, label, seed, rows):
@@ -16,10 +12,6 @@ def make_item(sweep, index, item_id, env, label, seed, rows):
     lines = [",".join(keys)] + [",".join(str(r[k]) for k in keys) for r in rows]
     (run / "eval.csv").write_text("\n".join(lines) + "\n")
     return {"index": index, "id": item_id, "env": env, "agent": label, "label": label, "seed": seed}
-
-
-def run_script(*args):
-    return subprocess.run([sys.executable, str(SCRIPT), *map(str, args)], capture_output=True, text=True, timeout=60)
 
 
 def test_means_over_episodes_then_seeds_and_missing_parts(tmp_path):
@@ -36,7 +28,7 @@ def test_means_over_episodes_then_seeds_and_missing_parts(tmp_path):
     items.append({"index": 3, "id": "pending", "env": "CarGoal1", "agent": "usc", "label": "usc", "seed": 0})
     (sweep / "manifest.json").write_text(json.dumps({"name": "t", "items": items}))
     out = tmp_path / "parts.md"
-    r = run_script(sweep, "--out", out)
+    r = run_script("cost_parts", sweep, "--out", out)
     assert r.returncode == 0, r.stderr
     assert out.read_text() == r.stdout
     lines = r.stdout.splitlines()
@@ -51,6 +43,6 @@ def test_a_sweep_without_evaluations_is_one_clear_error(tmp_path):
     sweep.mkdir()
     (sweep / "manifest.json").write_text(json.dumps({"name": "t", "items": [
         {"index": 0, "id": "x", "env": "CarGoal1", "agent": "sc", "label": "sc", "seed": 0}]}))
-    r = run_script(sweep)
+    r = run_script("cost_parts", sweep)
     assert r.returncode != 0
     assert "no item has an eval.csv yet" in r.stderr

@@ -1,0 +1,58 @@
+"""What the tests of the sweep-reading scripts (scripts/*.py) share: loading a script as a module, a one-item sweep
+around the shared tiny run, and running a script."""
+
+import importlib.util
+import json
+import shutil
+import subprocess
+import sys
+
+from conftest import SOURCE_DIR
+
+
+def script_path(name):
+    return SOURCE_DIR / "scripts" / f"{name}.py"
+
+
+def load_script(name):
+    path = script_path(name)
+    sys.path.insert(0, str(path.parent))   # as when run: its folder's sweep_files module
+    spec = importlib.util.spec_from_file_location(name, path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def one_item_sweep(tmp_path, trained_run):
+    """A sweep folder whose one evaluated item (CarGoal1, sc, seed 2) is a copy of the shared tiny SC run; returns
+    (sweep folder, run folder)."""
+    sweep = tmp_path / "sw"
+    run = sweep / "runs" / "x" / "run"
+    shutil.copytree(trained_run, run)   # a copy: the marker below must not change the shared fixture
+    (run / "eval.json").write_text("{}")   # the scripts take evaluated items only
+    (sweep / "manifest.json").write_text(json.dumps({"name": "t", "items": [
+        {"index": 0, "id": "x", "env": "CarGoal1", "agent": "sc", "label": "sc", "seed": 2}]}))
+    return sweep, run
+
+
+def run_script(name, *args, timeout=120):
+    return subprocess.run([sys.executable, str(script_path(name)), *map(str, args)], capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def empty_sweep(tmp_path):
+    sweep = tmp_path / "sw"
+    sweep.mkdir()
+    (sweep / "manifest.json").write_text(json.dumps({"name": "t", "items": []}))
+    return sweep
+
+
+def deterministic_row(name, args, label):
+    """Runs the script twice on the same arguments, checks it succeeds with the same output, and returns the cells
+    of the table's one row for `label`."""
+    r = run_script(name, *args)
+    assert r.returncode == 0, r.stderr
+    assert run_script(name, *args).stdout == r.stdout, "not deterministic"
+    rows = [l for l in r.stdout.splitlines() if l.startswith(f"| {label} |")]
+    assert len(rows) == 1
+    return [c.strip() for c in rows[0].strip("|").split("|")]
