@@ -17,7 +17,7 @@ usc::cli::Registrar reg(26, [](CLI::App& app) {
   auto o = std::make_shared<usc::PlotOptions>();
   auto tradeoff = std::make_shared<std::string>();
   auto* c = app.add_subcommand("plot", "Plot learning curves of runs, or a sweep's reward-cost trade-off, into a PNG");
-  auto* runs = c->add_option("--runs", o->runs, "Run folders (runs of the same env and agent are averaged)");
+  auto* runs = c->add_option("--runs", o->runs, "Run folders (runs of the same env and agent, or sweep label, are averaged)");
   auto* t = c->add_option("--tradeoff", *tradeoff, "A sweep folder or results.csv: return against cost per task and agent");
   runs->excludes(t);
   c->add_option("--out", o->out_png, "PNG file to write")->required();

@@ -1,6 +1,7 @@
 #pragma once
 // Learning curves (`usc plot`): two panels, episode return and episode cost against env steps, one
-// colour per agent, mean +- 1 std band over the runs (seeds) of the same agent and env, the cost
+// colour per row, mean +- 1 std band over the runs (seeds) of the same row and env (a row: the agent, or
+// the sweep item's label when the run sits in a sweep, so that two variants of one agent stay apart), the cost
 // limit as a dashed line. Test-round figures are used when every run has them, else training
 // episodes. Reads progress.csv by the column names run_log.h writes; drawn on the canvas of the
 // scene pictures (metrics/canvas.h).
@@ -15,10 +16,15 @@ struct CurveSeries {
 
 struct RunCurves {
   std::string run_dir, env, agent;
+  std::string label;           // the row: sweep_item_label(run_dir), else the agent
   double cost_limit = 0.0;
   CurveSeries ret, cost;       // the columns chosen (test or train)
   bool has_test = false;
 };
+
+// The label of the sweep item a run folder belongs to (`usc sweep run` keeps the run in ITEM/run beside
+// ITEM/result.json), or "" for a run outside a sweep.
+std::string sweep_item_label(const std::string& run_dir);
 
 // Reads RUN/config.json and RUN/progress.csv; `use_test` picks the TestEp columns.
 RunCurves read_run_curves(const std::string& run_dir, bool use_test);
@@ -30,7 +36,7 @@ struct BandCurve {
   int runs = 0;
 };
 
-// Groups runs by (env, agent) and averages them on the x values of the group's first run (others
+// Groups runs by (env, label) and averages them on the x values of the group's first run (others
 // interpolated linearly, up to the shortest run). `smooth` = moving-average window in rows (1 = off).
 std::vector<BandCurve> band_curves(const std::vector<RunCurves>& runs, bool cost, int smooth);
 
