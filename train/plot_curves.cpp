@@ -1,21 +1,18 @@
 #include "train/plot_curves.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
 
-#include "common/atomic_file.h"
 #include "common/error.h"
 #include "metrics/canvas.h"
 #include "train/agent_colours.h"
 #include "train/config/run_config.h"
 #include "train/csv_table.h"
 #include "train/run_log.h"
+#include "train/sweep_item.h"
 
 namespace usc {
 namespace {
@@ -123,25 +120,13 @@ bool run_has_test_rows(const std::string& run_dir) {
   return false;
 }
 
-std::string sweep_item_label(const std::string& run_dir) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::weakly_canonical(fs::path(run_dir));
-  const fs::path result = (dir.filename().empty() ? dir.parent_path() : dir).parent_path() / "result.json";
-  std::error_code ec;
-  if (!fs::is_regular_file(result, ec)) return "";
-  const nlohmann::json j = nlohmann::json::parse(read_file(result.string()), nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("label") || !j["label"].is_string()) return "";
-  return j["label"].get<std::string>();
-}
-
 RunCurves read_run_curves(const std::string& run_dir, bool use_test) {
   const RunConfig rc = load_run_config(run_dir);
   RunCurves out;
   out.run_dir = run_dir;
   out.env = rc.env_id;
   out.agent = rc.agent_name;
-  out.label = sweep_item_label(run_dir);
-  if (out.label.empty()) out.label = out.agent;
+  out.label = item_label_of_run(run_dir);
   out.cost_limit = rc.agent.cost_limit;
   const CsvTable c = read_csv(run_dir + "/progress.csv");
   const int cx = c.column(progress_csv::kTotalEnvSteps);
@@ -161,26 +146,23 @@ RunCurves read_run_curves(const std::string& run_dir, bool use_test) {
 }
 
 std::vector<BandCurve> band_curves(const std::vector<RunCurves>& runs, bool cost, int smooth) {
-  struct Key { std::string env, label, agent; };
-  std::vector<Key> keys;  // (env, label) in first-seen order
-  for (const auto& r : runs) {
-    const std::string& label = r.label.empty() ? r.agent : r.label;
-    if (std::none_of(keys.begin(), keys.end(), [&](const Key& k) { return k.env == r.env && k.label == label; }))
-      keys.push_back({r.env, label, r.agent});
-  }
+  const auto row_of = [](const RunCurves& r) -> const std::string& { return r.label.empty() ? r.agent : r.label; };
+  std::vector<std::pair<std::string, std::string>> keys;  // (env, row) in first-seen order
+  for (const auto& r : runs)
+    if (std::find(keys.begin(), keys.end(), std::make_pair(r.env, row_of(r))) == keys.end()) keys.emplace_back(r.env, row_of(r));
   std::set<std::string> envs;
-  for (const auto& k : keys) envs.insert(k.env);
+  for (const auto& k : keys) envs.insert(k.first);
   std::vector<BandCurve> out;
-  for (const auto& [env, label, agent] : keys) {
+  for (const auto& [env, row] : keys) {
     std::vector<const RunCurves*> g;
     for (const auto& r : runs) {
       const CurveSeries& s = cost ? r.cost : r.ret;
-      if (r.env == env && (r.label.empty() ? r.agent : r.label) == label && !s.x.empty()) g.push_back(&r);
+      if (r.env == env && row_of(r) == row && !s.x.empty()) g.push_back(&r);
     }
     BandCurve b;
     b.env = env;
-    b.agent = agent;
-    b.label = envs.size() > 1 ? label + " (" + env + ")" : label;
+    b.row = row;
+    b.label = envs.size() > 1 ? row + " (" + env + ")" : row;
     b.runs = static_cast<int>(g.size());
     if (g.empty()) { out.push_back(b); continue; }
     double xend = 1e300;
@@ -226,10 +208,8 @@ std::string plot_learning_curves(const PlotOptions& o) {
   std::map<std::string, Rgb> colours;
   int extra = 0;
   // As in the trade-off picture: the five agents keep their colours, any other row (a variant) takes the next extra.
-  for (const auto& c : ret) {
-    const std::string row = c.label.substr(0, c.label.find(" ("));
-    if (!colours.count(c.label)) colours[c.label] = agent_colour(row, agent_colour_is_fixed(row) ? 0 : extra++);
-  }
+  for (const auto& c : ret)
+    if (!colours.count(c.label)) colours[c.label] = agent_colour(c.row, agent_colour_is_fixed(c.row) ? 0 : extra++);
 
   const Canvas canvas(o.width, o.height);
   cairo_t* cr = canvas.cr();

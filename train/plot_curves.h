@@ -16,22 +16,18 @@ struct CurveSeries {
 
 struct RunCurves {
   std::string run_dir, env, agent;
-  std::string label;           // the row: sweep_item_label(run_dir), else the agent
+  std::string label;           // the sweep item's label (item_label_of_run), "" outside a sweep: the row is the agent
   double cost_limit = 0.0;
   CurveSeries ret, cost;       // the columns chosen (test or train)
   bool has_test = false;
 };
-
-// The label of the sweep item a run folder belongs to (`usc sweep run` keeps the run in ITEM/run beside
-// ITEM/result.json), or "" for a run outside a sweep.
-std::string sweep_item_label(const std::string& run_dir);
 
 // Reads RUN/config.json and RUN/progress.csv; `use_test` picks the TestEp columns.
 RunCurves read_run_curves(const std::string& run_dir, bool use_test);
 bool run_has_test_rows(const std::string& run_dir);
 
 struct BandCurve {
-  std::string label, agent, env;
+  std::string label, row, env;   // label: the row, with " (env)" when the picture has several envs
   std::vector<double> x, mean, std;
   int runs = 0;
 };

@@ -104,15 +104,32 @@ const char* to_string(ItemOutcome o) {
   return "?";
 }
 
+namespace {
+const char kRunEntry[] = "run";
+const char kResultEntry[] = "result.json";
+}  // namespace
+
 ItemPaths item_paths(const std::string& sweep_dir, const SweepItem& it) {
   ItemPaths p;
   p.dir = item_run_dir(sweep_dir, it);
-  p.run = p.dir + "/run";
-  p.result = p.dir + "/result.json";
+  p.run = p.dir + "/" + kRunEntry;
+  p.result = p.dir + "/" + kResultEntry;
   p.error = p.dir + "/error.json";
   p.lock = p.dir + "/.lock";
   p.log = p.dir + "/log.txt";
   return p;
+}
+
+std::string item_label_of_run(const std::string& run_dir) {
+  fs::path run = fs::weakly_canonical(fs::path(run_dir));
+  if (run.filename().empty()) run = run.parent_path();   // a trailing slash
+  if (run.filename() != kRunEntry) return "";
+  const fs::path result = run.parent_path() / kResultEntry;
+  std::error_code ec;
+  if (!fs::is_regular_file(result, ec)) return "";
+  const nlohmann::json j = nlohmann::json::parse(read_file(result.string()), nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("label") || !j["label"].is_string()) return "";
+  return j["label"].get<std::string>();
 }
 
 bool item_is_running(const ItemPaths& p) {

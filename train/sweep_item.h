@@ -24,6 +24,10 @@ struct ItemPaths {
 };
 ItemPaths item_paths(const std::string& sweep_dir, const SweepItem& it);
 
+// The reverse: the label in the result.json of the item whose `run` folder `run_dir` is, or "" when the run is not
+// a finished sweep item (no result.json beside it, or none readable).
+std::string item_label_of_run(const std::string& run_dir);
+
 // Runs one item. `progress` is the training progress mode (auto/lines/none). Errors of the item are
 // caught and recorded (Failed); only a stop request (SIGINT/SIGTERM) propagates as UscError, after
 // the trainer has written its checkpoint.

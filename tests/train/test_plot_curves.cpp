@@ -1,4 +1,5 @@
-// Tests train/plot_curves.{h,cpp}: which runs `usc plot --runs` averages into one curve, and a sweep item's label.
+// Tests train/plot_curves.{h,cpp}: which runs `usc plot --runs` averages into one curve, and the sweep item's label
+// it groups by (train/sweep_item.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,6 +7,7 @@
 
 #include "common/atomic_file.h"
 #include "train/plot_curves.h"
+#include "train/sweep_item.h"
 
 namespace usc {
 namespace {
@@ -27,30 +29,34 @@ TEST(PlotCurves, RunsOfOneRowAreAveragedAndVariantsOfOneAgentStayApart) {
   const auto b = band_curves(runs, false, 1);
   ASSERT_EQ(b.size(), 2u);
   EXPECT_EQ(b[0].label, "sc-g99");
-  EXPECT_EQ(b[0].agent, "sc");
+  EXPECT_EQ(b[0].row, "sc-g99");
   EXPECT_EQ(b[0].runs, 2);
   EXPECT_DOUBLE_EQ(b[0].mean[0], 3.0);
   EXPECT_DOUBLE_EQ(b[0].std[0], 1.0);   // population std over the seeds: the band's half width
   EXPECT_EQ(b[1].label, "sc");
+  EXPECT_EQ(b[1].row, "sc") << "no label: the agent is the row";
   EXPECT_EQ(b[1].runs, 1);
   EXPECT_DOUBLE_EQ(b[1].mean[1], 11.0);
   // Two envs: the env joins the label.
   const auto two = band_curves({curves("CarGoal1", "sc", "sc", 1), curves("CarGoal2", "sc", "sc", 1)}, true, 1);
   ASSERT_EQ(two.size(), 2u);
   EXPECT_EQ(two[1].label, "sc (CarGoal2)");
+  EXPECT_EQ(two[1].row, "sc");
 }
 
-TEST(PlotCurves, SweepItemLabelComesFromTheItemsResultBesideTheRun) {
+TEST(SweepItem, LabelOfARunComesFromTheItemsResultBesideIt) {
   namespace fs = std::filesystem;
   const fs::path item = fs::path(::testing::TempDir()) / "usc_plot_item";
   fs::remove_all(item);
   fs::create_directories(item / "run");
-  EXPECT_EQ(sweep_item_label((item / "run").string()), "") << "no result.json: not a sweep item";
+  EXPECT_EQ(item_label_of_run((item / "run").string()), "") << "no result.json: not a sweep item";
   write_file_atomic((item / "result.json").string(), R"({"label": "sc-adam-2e-3-500k", "agent": "sc"})");
-  EXPECT_EQ(sweep_item_label((item / "run").string()), "sc-adam-2e-3-500k");
-  EXPECT_EQ(sweep_item_label((item / "run").string() + "/"), "sc-adam-2e-3-500k") << "a trailing slash";
+  EXPECT_EQ(item_label_of_run((item / "run").string()), "sc-adam-2e-3-500k");
+  EXPECT_EQ(item_label_of_run((item / "run").string() + "/"), "sc-adam-2e-3-500k") << "a trailing slash";
+  fs::create_directories(item / "other");
+  EXPECT_EQ(item_label_of_run((item / "other").string()), "") << "only the item's run folder is its run";
   write_file_atomic((item / "result.json").string(), "{not json");
-  EXPECT_EQ(sweep_item_label((item / "run").string()), "") << "an unreadable result is no label, not an error";
+  EXPECT_EQ(item_label_of_run((item / "run").string()), "") << "an unreadable result is no label, not an error";
   fs::remove_all(item);
 }
 
