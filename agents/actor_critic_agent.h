@@ -34,7 +34,12 @@ class ActorCriticAgent final : public Agent {
              bool terminal) override;
   int replay_size() const override { return replay_.size(); }
   UpdateStats update() override;
-  void end_episode(double episode_cost) override { lagrange_.end_episode(episode_cost); }
+  void end_episode(double episode_cost) override {
+    if (!lambda_reads_tests()) lagrange_.end_episode(episode_cost);
+  }
+  void end_test_episode(double episode_cost) override {
+    if (lambda_reads_tests()) lagrange_.end_episode(episode_cost);
+  }
   void begin_episode() override { noise_.reset(); }
   double lambda() const override { return uses_lambda() ? lagrange_.lambda() : 0.0; }
   int64_t filter_activations() const override { return activations_; }
@@ -59,6 +64,7 @@ class ActorCriticAgent final : public Agent {
 
  private:
   bool uses_lambda() const { return cfg_.algo != Algo::DDPG; }
+  bool lambda_reads_tests() const { return cfg_.lambda_signal == "test"; }
   void critic_input(MlpWork& w, const Eigen::MatrixXf& S, const Eigen::MatrixXf& A);
   // agent.obs_normalize: (s - mean) / std clipped, in place, with the running statistics of now.
   void refresh_obs_scale();

@@ -53,6 +53,10 @@ class Agent {
   virtual UpdateStats update() = 0;
   // Called by the training loop at every episode end with the episode's cost (lambda's window).
   virtual void end_episode(double episode_cost) = 0;
+  // Called by the training loop after each test round with every test episode's cost, in order (the
+  // policy without exploration noise). Agents whose lambda reads the test rounds (agent.lambda.signal:
+  // test) feed these to it instead of the training episodes; the others ignore them.
+  virtual void end_test_episode(double episode_cost) { (void)episode_cost; }
   // Called at every episode start (resets OU noise).
   virtual void begin_episode() = 0;
   virtual double lambda() const = 0;

@@ -75,6 +75,8 @@ std::vector<Setting> describe(AgentConfig& c) {
               "update lambda once per this many env steps from that epoch's episodes (0 = every episode end)"),
       setting("lambda.start_steps", &c.lambda_start_steps, 0, 1e12,
               "env steps with lambda held at lambda.init before its first update"),
+      setting("lambda.signal", &c.lambda_signal, {"train", "test"},
+              "episodes lambda reads: train (exploring rollouts) or test (the noise-free test rounds)"),
       setting("lambda.pid.kp", &c.lambda_kp, 0, kInf, "PID proportional gain"),
       setting("lambda.pid.ki", &c.lambda_ki, 0, kInf, "PID integral gain (the integral starts at lambda.init)"),
       setting("lambda.pid.kd", &c.lambda_kd, 0, kInf, "PID derivative gain (rises of the smoothed cost only)"),

@@ -67,6 +67,9 @@ struct AgentConfig {
   double lambda_p_ema = 0.95, lambda_d_ema = 0.95;
   int lambda_d_delay = 10;
   int64_t lambda_start_steps = 0;      // lambda held at lambda_init for this many env steps
+  // Which episodes lambda reads: train = the exploring rollouts (the field's default), test = the
+  // deterministic test rounds' episodes, i.e. the policy the constraint is meant for (agent.h).
+  std::string lambda_signal = "train";  // train | test
 
   // CSC (reference A1, A3).
   double csc_alpha = 0.5;           // CQL weight

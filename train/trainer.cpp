@@ -188,6 +188,9 @@ void Trainer::draw_bar(bool force) {
 void Trainer::test_round() {
   const auto t = Clock::now();
   last_test_ = evaluator_.run(*test_env_, *agent_, seed_, kTestEpisodes, tc_.eval_episodes, ep_limit_);
+  for (int j = 0; j < tc_.eval_episodes; ++j) agent_->end_test_episode(evaluator_.episodes()[static_cast<size_t>(j)].cost);
+  const double lam = agent_->lambda();
+  if (!std::isfinite(lam)) diverge("non-finite lambda after a test round");
   has_test_ = true;
   ++test_rounds_;
   last_test_step_ = steps_;

@@ -220,6 +220,23 @@ TEST(Lagrange, PidAndEpochStateSurviveAnAgentCheckpoint) {
   std::filesystem::remove(path);
 }
 
+TEST(Lagrange, TheSignalPicksWhichEpisodesLambdaReads) {
+  // train (the default): the exploring rollouts move lambda and the test episodes do not; test: the reverse.
+  // CSC's epsilon reads the same window, so it follows the same episodes.
+  for (const std::string signal : {"train", "test"}) {
+    AgentConfig cfg = small_config("ascent", 0);
+    cfg.lambda_lr = 0.1;
+    cfg.lambda_signal = signal;
+    ActorCriticAgent a(cfg, 7);
+    a.end_test_episode(11.0);   // violation 10 (chi = 1)
+    EXPECT_DOUBLE_EQ(a.lambda(), signal == "test" ? 1.0 : 0.0) << signal;
+    EXPECT_DOUBLE_EQ(a.lagrange().mean_cost(), signal == "test" ? 11.0 : 0.0) << signal;
+    a.end_episode(21.0);
+    EXPECT_DOUBLE_EQ(a.lambda(), signal == "test" ? 1.0 : 2.0) << signal;
+    EXPECT_EQ(a.lagrange().episodes(), 1) << signal;
+  }
+}
+
 TEST(Lagrange, TheHeldStepCountSurvivesAnAgentCheckpointAndAMismatchIsOneClearError) {
   const std::string path = ::testing::TempDir() + "/usc_lagrange_start.bin";
   const float obs[3] = {0.1f, 0.2f, 0.3f}, act[1] = {0.5f};

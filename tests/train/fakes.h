@@ -133,6 +133,7 @@ class FakeAgent : public Agent {
     episode_costs.push_back(c);
     lambda_ = std::max(0.f, lambda_ + 0.01f * static_cast<float>(c - 2.0));
   }
+  void end_test_episode(double c) override { test_episode_costs.push_back(c); }
   void begin_episode() override { ++begins; }
   double lambda() const override { return lambda_; }
   void cost_values(const Eigen::MatrixXf& obs, const Eigen::MatrixXf&, Eigen::VectorXf& out) override {
@@ -183,7 +184,7 @@ class FakeAgent : public Agent {
 
   int64_t acts = 0, random_actions = 0, updates = 0, terminals = 0, begins = 0;
   int64_t nan_action_after = 0, nan_loss_at = 0;
-  std::vector<double> episode_costs;
+  std::vector<double> episode_costs, test_episode_costs;
 
  private:
   Rng rng_;

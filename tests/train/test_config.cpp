@@ -262,6 +262,20 @@ TEST(ConfigErrors, BadAgentAndCrossFieldChecks) {
   r.sets = {"agent.batch=512", "agent.replay_capacity=100"};
   m = error_of(r);
   EXPECT_TRUE(has(m, "agent.batch: larger than replay_capacity")) << m;
+  // lambda.signal: test needs test rounds while training (the loop's cross-field check).
+  for (const char* off : {"train.eval_every=0", "train.eval_episodes=0"}) {
+    r = request("CarGoal1", "sc");
+    r.sets = {"agent.lambda.signal=test", off};
+    m = error_of(r);
+    EXPECT_TRUE(has(m, "config: agent.lambda.signal: 'test' reads the test rounds during training, which need "
+                       "train.eval_every > 0 and train.eval_episodes > 0 (got ")) << off << ": " << m;
+  }
+  r = request("CarGoal1", "sc");
+  r.sets = {"agent.lambda.signal=test"};
+  EXPECT_EQ(resolve_config(r).agent.lambda_signal, "test");
+  r.sets = {"agent.lambda.signal=eval"};
+  m = error_of(r);
+  EXPECT_TRUE(has(m, "agent.lambda.signal") && has(m, "train") && has(m, "test")) << m;
   r = request();
   r.config_file = "/nonexistent/cfg.yaml";
   m = error_of(r);

@@ -181,6 +181,27 @@ TEST(Trainer, TestRoundsUseTheirOwnEnvAndFixedSeeds) {
   fs::remove_all(dir);
 }
 
+TEST(Trainer, EveryTestEpisodesCostReachesTheAgentInOrder) {
+  // What agent.lambda.signal: test feeds lambda: each round's episodes, the ones its test row averages.
+  const std::string dir = fresh_dir("testcosts");
+  RunConfig rc = fake_config(250);
+  rc.train.eval_episodes = 3;
+  auto rig = make_rig(dir, rc);
+  rig->trainer->run();
+  const std::vector<double>& got = rig->agent->test_episode_costs;
+  ASSERT_EQ(got.size(), 9u) << "rounds at 100, 200 and the end (250), 3 episodes each";
+  // The same episodes again on a fresh env (test rounds reset with fixed seeds, so only the policy differs
+  // between rounds): the last round's costs are the final policy's.
+  FakeEnv env(20);
+  Evaluator ev(3, 1, 3);
+  ev.run(env, *rig->agent, 3, kTestEpisodes, 3, 0);
+  for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(got[static_cast<size_t>(6 + j)], ev.episodes()[static_cast<size_t>(j)].cost) << j;
+  const auto fj = nlohmann::json::parse(read_file(dir + "/final.json"));
+  EXPECT_DOUBLE_EQ(fj["final_test"]["cost_mean"].get<double>(), (got[6] + got[7] + got[8]) / 3.0);
+  EXPECT_EQ(rig->agent->episode_costs.size(), fj["episodes"].get<size_t>()) << "training episodes go to end_episode";
+  fs::remove_all(dir);
+}
+
 TEST(Trainer, ResumeEqualsUninterrupted) {
   const std::string a = fresh_dir("resume_a"), b = fresh_dir("resume_b");
   // Uninterrupted.

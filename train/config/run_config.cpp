@@ -89,6 +89,10 @@ RunConfig resolve_config(const ConfigRequest& req) {
   } catch (const UscError& e) {
     throw UscError("config: agent." + std::string(e.what()));
   }
+  if (rc.agent.lambda_signal == "test" && (rc.train.eval_every < 1 || rc.train.eval_episodes < 1))
+    throw UscError("config: agent.lambda.signal: 'test' reads the test rounds during training, which need "
+                   "train.eval_every > 0 and train.eval_episodes > 0 (got " + std::to_string(rc.train.eval_every) +
+                   " and " + std::to_string(rc.train.eval_episodes) + ")");
   return rc;
 }
 
