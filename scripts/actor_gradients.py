@@ -21,20 +21,12 @@ import numpy as np
 
 import usc_testbed as usc
 
-from sweep_files import emit, final_lambda, sweep_items   # scripts/sweep_files.py (on sys.path when run)
+from policy_rollout import rollout                         # scripts/*.py: on sys.path when run
+from sweep_files import emit, final_lambda, sweep_items
 
 
 def visited_states(env_id, policy, seed, steps):
-    env = usc.make(env_id)
-    obs, _ = env.reset(seed=seed)
-    states = []
-    for _ in range(steps):
-        states.append(obs)
-        obs, _, _, terminated, truncated, _ = env.step(policy(obs))
-        if terminated or truncated:
-            obs, _ = env.reset()
-    env.close()
-    return np.asarray(states, dtype=np.float64)
+    return np.asarray([o for ep in rollout(env_id, policy, seed, steps) for o in ep.obs], dtype=np.float64)
 
 
 def action_gradients(f, S, A, h):

@@ -20,7 +20,8 @@ import numpy as np
 
 import usc_testbed as usc
 
-from sweep_files import emit, sweep_items   # scripts/sweep_files.py (on sys.path when run)
+from policy_rollout import rollout          # scripts/*.py: on sys.path when run
+from sweep_files import emit, sweep_items
 
 GAMMAS = (0.9, 0.95, 0.99)
 
@@ -33,19 +34,7 @@ def mean_travel(episodes):
 
 
 def rollout_positions(env_id, policy, seed, steps):
-    env = usc.make(env_id)
-    obs, info = env.reset(seed=seed)
-    episodes, current = [], [info["car_pose"][:2]]
-    for _ in range(steps):
-        obs, _, _, terminated, truncated, info = env.step(policy(obs))
-        current.append(info["car_pose"][:2])
-        if terminated or truncated:
-            episodes.append(current)
-            obs, info = env.reset()
-            current = [info["car_pose"][:2]]
-    episodes.append(current)
-    env.close()
-    return episodes
+    return [[p[:2] for p in ep.poses] for ep in rollout(env_id, policy, seed, steps)]
 
 
 def main():
