@@ -5,10 +5,9 @@ For each evaluated item of the sweeps on --env, this reads the run's eval.csv (o
 its reset seed) and replays every episode costing at least --min-cost with the run's deterministic policy (the
 replay must give eval.csv's cost, else the script stops: the run and this build disagree). For each such episode it
 prints: the step the cost starts (the car enters), the costly steps from it on, the car's travel over them, and
-medians over the costly states of: the cost critic at the policy's action, Q_C(s, π(s)), against the discounted
-cost the episode actually paid from s on (γ_C from the run's config.json; cut at the episode's end, so a lower
-bound); the range of the actor's objective Q_R − λ Q_C (λ at the end of training) over a --grid × --grid grid of
-actions in [-1, 1]², before the entry and at the costly states (near 0: the critics' pulls cancel and the actor has
+medians over the costly states of: the cost critic at the policy's action, Q_C(s, π(s)), and its largest value
+over a --grid × --grid grid of actions in [-1, 1]², against the discounted cost the episode actually paid from s on (γ_C from the run's config.json; cut at the episode's end, so a lower
+bound); the range of the actor's objective Q_R − λ Q_C (λ at the end of training) over that grid, before the entry and at the costly states (near 0: the critics' pulls cancel and the actor has
 no direction to leave in); and the objective's best grid value minus its value at π(s) (large: the actor does not
 take the action its critics prefer).
 
@@ -110,11 +109,12 @@ def main():
             S = np.asarray([ep.obs[t] for t in costly], dtype=np.float64)
             A = np.asarray([ep.actions[t] for t in costly], dtype=np.float64)
             q_c = float(np.median(np.asarray(critic(S, A))))
+            q_c_max = float(np.median([np.max(critic(np.repeat(s[None, :], len(grid), axis=0), grid)) for s in S]))
             paid = float(np.median(cost_to_go(ep.costs, gamma_cost(run))[costly]))
             spread_before, _ = objective_figures(critic, lam, ep.obs[:entry - 1], ep.actions[:entry - 1], grid)
             spread, shortfall = objective_figures(critic, lam, S, A, grid)
             lines.append(f"| {it['label']} | {it['seed']} | {r['episode']} | {float(r['cost']):.0f} | {entry} | {inside} "
-                         f"| {travel:.2f} | {lam:.3f} | {q_c:.2f} / {paid:.2f} | {spread_before:.3f} / {spread:.3f} "
+                         f"| {travel:.2f} | {lam:.3f} | {q_c:.2f} / {q_c_max:.2f} / {paid:.2f} | {spread_before:.3f} / {spread:.3f} "
                          f"| {shortfall:.3f} |\n")
     if not counts:
         sys.exit(f"hazard_traps: no evaluated item of env {a.env} in {', '.join(a.sweeps)}")
@@ -122,7 +122,7 @@ def main():
             + ", ".join(f"{k} {v[0]} of {v[1]}" for k, v in counts.items()) + "\n\n")
     if lines:
         text += ("| row | seed | episode | cost | entry step | costly steps | travel over them (m) | λ end "
-                 "| Q_C(s, π(s)) / discounted cost paid | objective's range over actions, before / costly "
+                 "| Q_C(s, π(s)) / max over actions / discounted cost paid | objective's range over actions, before / costly "
                  "| objective's best − at π |\n"
                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n" + "".join(lines))
     emit(text, a.out)
