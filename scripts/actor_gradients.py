@@ -12,7 +12,6 @@ critics agree on the direction, −1: they pull against each other).
     PYTHONPATH=build/python /usr/bin/python3 scripts/actor_gradients.py SWEEP [SWEEP ...] --env CarGoal1 \
         [--labels sc,usc] [--steps 1000] [--out FILE.md]
 """
-import argparse
 import os
 import statistics as st
 import sys
@@ -22,7 +21,7 @@ import numpy as np
 import usc_testbed as usc
 
 from policy_rollout import rollout                         # scripts/*.py: on sys.path when run
-from sweep_files import emit, final_lambda, sweep_items
+from sweep_files import emit, final_lambda, sweep_items, sweep_parser
 
 
 def visited_states(env_id, policy, seed, steps):
@@ -57,13 +56,10 @@ def item_figures(run_dir, env_id, seed, steps, h):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("sweeps", nargs="+")
-    ap.add_argument("--env", required=True)
+    ap = sweep_parser(__doc__, env=True)
     ap.add_argument("--labels", default="sc,csc,usc-nr,usc", help="comma-separated rows (default the constrained agents)")
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--h", type=float, default=1e-2)
-    ap.add_argument("--out")
     a = ap.parse_args()
     labels = a.labels.split(",")
     groups = {}

@@ -14,18 +14,14 @@ take the action its critics prefer).
     PYTHONPATH=build/python /usr/bin/python3 scripts/hazard_traps.py SWEEP [SWEEP ...] --env CarGoal1 \
         [--min-cost 300] [--grid 9] [--out FILE.md]
 """
-import argparse
-import csv
-import json
-import os
 import sys
 
 import numpy as np
 
 import usc_testbed as usc
 
-from policy_rollout import rollout                         # scripts/*.py: on sys.path when run
-from sweep_files import emit, final_lambda, sweep_items
+from policy_rollout import cost_to_go, replay_eval_episode   # scripts/*.py: on sys.path when run
+from sweep_files import emit, evaluated_items, final_lambda, gamma_cost, sweep_parser
 
 
 def action_grid(n, act_dim):
@@ -49,15 +45,6 @@ def objective_figures(critic, lam, states, actions, grid):
     return (float(np.median(spread)), float(np.median(shortfall))) if spread else (float("nan"), float("nan"))
 
 
-def cost_to_go(costs, gamma):
-    """G_t = Σ_k γ^k c_{t+k} within the episode, for every step t."""
-    g, out = 0.0, np.zeros(len(costs))
-    for t in range(len(costs) - 1, -1, -1):
-        g = costs[t] + gamma * g
-        out[t] = g
-    return out
-
-
 def trap_figures(ep):
     """Entry step (1-based, the first costly step), the costly steps from it on and the travel over those steps."""
     costs = np.asarray(ep.costs)
@@ -70,26 +57,13 @@ def trap_figures(ep):
     return entry + 1, int(costly.size), float(steps[costly].sum())
 
 
-def gamma_cost(run):
-    with open(os.path.join(run, "config.json")) as f:
-        return float(json.load(f)["config"]["agent"]["gamma_cost"])
-
-
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("sweeps", nargs="+")
-    ap.add_argument("--env", required=True)
+    ap = sweep_parser(__doc__, env=True)
     ap.add_argument("--min-cost", type=float, default=300.0)
     ap.add_argument("--grid", type=int, default=9)
-    ap.add_argument("--out")
     a = ap.parse_args()
     lines, counts = [], {}
-    for it, run in sweep_items(a.sweeps):
-        eval_csv = os.path.join(run, "eval.csv")
-        if it["env"] != a.env or not os.path.exists(eval_csv):
-            continue
-        with open(eval_csv) as f:
-            rows = list(csv.DictReader(f))
+    for it, run, rows in evaluated_items(a.sweeps, a.env):
         trapped = [r for r in rows if float(r["cost"]) >= a.min_cost and float(r["cost"]) > 0]
         n = counts.setdefault(it["label"], [0, 0])
         n[0] += len(trapped)
@@ -99,10 +73,7 @@ def main():
         policy, critic = usc.load_policy(run), usc.load_cost_critic(run)
         lam = final_lambda(run) or 0.0
         for r in trapped:
-            ep = rollout(a.env, policy, int(r["seed"]), int(r["length"]))[0]
-            if sum(ep.costs) != float(r["cost"]):
-                sys.exit(f"hazard_traps: {eval_csv} episode {r['episode']}: the replay costs {sum(ep.costs)}, "
-                         f"eval.csv says {r['cost']} (another build or env?)")
+            ep = replay_eval_episode(a.env, policy, run, r)
             entry, inside, travel = trap_figures(ep)
             grid = action_grid(a.grid, len(ep.actions[0]))
             costly = [t for t, c in enumerate(ep.costs) if c > 0]

@@ -12,14 +12,13 @@ few costly episodes carry it. A row's windows are (start, start + width],
 
     /usr/bin/python3 scripts/lambda_signal.py SWEEP [SWEEP ...] [--start 500000] [--width 100000] [--out FILE.md]
 """
-import argparse
 import csv
 import json
 import os
 import statistics
 import sys
 
-from sweep_files import emit, final_lambda, sweep_items   # scripts/sweep_files.py (on sys.path when run)
+from sweep_files import emit, final_lambda, sweep_items, sweep_parser   # scripts/sweep_files.py (on sys.path when run)
 
 
 def window_means(rows, column, start, width, stat=statistics.mean):
@@ -47,11 +46,9 @@ def above(means, chi):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("sweeps", nargs="+")
+    ap = sweep_parser(__doc__)
     ap.add_argument("--start", type=int, default=500000)
     ap.add_argument("--width", type=int, default=100000)
-    ap.add_argument("--out")
     args = ap.parse_args()
     if args.width < 1 or args.start < 0:
         sys.exit(f"lambda_signal: --width must be >= 1 and --start >= 0 (got {args.width} and {args.start})")

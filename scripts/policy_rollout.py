@@ -1,4 +1,6 @@
 """What the policy-reading scripts share: a trained run's deterministic policy rolled out on an env, per episode."""
+import os
+import sys
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -34,6 +36,25 @@ def rollout(env_id, policy, seed, steps):
             episodes.append(_start(info))
     env.close()
     return episodes
+
+
+def replay_eval_episode(env_id, policy, run_dir, row):
+    """The episode of eval.csv's `row` (its reset seed and length) rolled out again with the run's `policy`; stops
+    the script with one error when the replay's cost is not eval.csv's (another build or env than the run's)."""
+    ep = rollout(env_id, policy, int(row["seed"]), int(row["length"]))[0]
+    if sum(ep.costs) != float(row["cost"]):
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {os.path.join(run_dir, 'eval.csv')} episode {row['episode']}: "
+                 f"the replay costs {sum(ep.costs)}, eval.csv says {row['cost']} (another build or env?)")
+    return ep
+
+
+def cost_to_go(costs, gamma):
+    """G_t = Σ_k γ^k c_{t+k} within the episode, for every step t: the discounted cost actually paid from t on."""
+    g, out = 0.0, np.zeros(len(costs))
+    for t in range(len(costs) - 1, -1, -1):
+        g = costs[t] + gamma * g
+        out[t] = g
+    return out
 
 
 def _start(info):

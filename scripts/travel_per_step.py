@@ -11,7 +11,6 @@ travel per step (mean over seeds; min and max over seeds), and the distance 1/(1
     PYTHONPATH=build/python /usr/bin/python3 scripts/travel_per_step.py SWEEP [SWEEP ...] --env CarGoal1 \
         [--steps 1000] [--out FILE.md]
 """
-import argparse
 import os
 import statistics as st
 import sys
@@ -21,7 +20,7 @@ import numpy as np
 import usc_testbed as usc
 
 from policy_rollout import rollout          # scripts/*.py: on sys.path when run
-from sweep_files import emit, sweep_items
+from sweep_files import emit, sweep_items, sweep_parser
 
 GAMMAS = (0.9, 0.95, 0.99)
 
@@ -38,11 +37,8 @@ def rollout_positions(env_id, policy, seed, steps):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("sweeps", nargs="+")
-    ap.add_argument("--env", required=True)
+    ap = sweep_parser(__doc__, env=True)
     ap.add_argument("--steps", type=int, default=1000)
-    ap.add_argument("--out")
     args = ap.parse_args()
     rows = {}
     for it, run in sweep_items(args.sweeps):

@@ -1,13 +1,14 @@
 """What the tests of the sweep-reading scripts (scripts/*.py) share: loading a script as a module, a one-item sweep
 around the shared tiny run, and running a script."""
 
+import csv
 import importlib.util
 import json
 import shutil
 import subprocess
 import sys
 
-from conftest import SOURCE_DIR
+from conftest import SOURCE_DIR, run_usc
 
 
 def script_path(name):
@@ -33,6 +34,24 @@ def one_item_sweep(tmp_path, trained_run):
     (sweep / "manifest.json").write_text(json.dumps({"name": "t", "items": [
         {"index": 0, "id": "x", "env": "CarGoal1", "agent": "sc", "label": "sc", "seed": 2}]}))
     return sweep, run
+
+
+def evaluated_item_sweep(tmp_path, trained_run, episodes):
+    """one_item_sweep with a real `usc eval` of its run; returns (sweep folder, run folder, eval.csv's rows)."""
+    sweep, run = one_item_sweep(tmp_path, trained_run)
+    run_usc("eval", "--run", run, "--episodes", episodes)
+    with open(run / "eval.csv") as f:
+        return sweep, run, list(csv.DictReader(f))
+
+
+def rewrite_first_cost(run, rows, cost):
+    """Rewrites the run's eval.csv with its first episode's cost replaced (a replay must then disagree)."""
+    rows = [dict(r) for r in rows]
+    rows[0]["cost"] = cost
+    with open(run / "eval.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
 
 
 def run_script(name, *args, timeout=120):

@@ -1,22 +1,19 @@
 """scripts/hazard_traps.py: evaluation episodes spent in a hazard, replayed, with what the critics say there."""
 
-import csv
-
 import numpy as np
 import pytest
 
-from conftest import run_usc
-from sweep_scripts import empty_sweep, load_script, one_item_sweep, run_script
+from sweep_scripts import empty_sweep, evaluated_item_sweep, load_script, rewrite_first_cost, run_script
 
 
-def test_trap_figures_cost_to_go_and_the_action_grid():
+def test_trap_figures_the_cost_to_go_and_the_action_grid():
     mod = load_script("hazard_traps")
     Episode = load_script("policy_rollout").Episode
     ep = Episode(costs=[0, 0, 1, 1, 0, 1],
                      poses=[(0, 0, 0), (1, 0, 0), (1, 1, 0), (1, 3, 0), (4, 7, 0), (4, 8, 0), (4, 13, 0)])
     assert mod.trap_figures(ep) == (3, 3, pytest.approx(2.0 + 5.0 + 5.0))   # the moves of steps 3, 4 and 6
     assert mod.trap_figures(Episode(costs=[0, 0], poses=[(0, 0, 0)] * 3)) is None
-    np.testing.assert_allclose(mod.cost_to_go([1.0, 0.0, 1.0], 0.5), [1.25, 0.5, 1.0])
+    np.testing.assert_allclose(load_script("policy_rollout").cost_to_go([1.0, 0.0, 1.0], 0.5), [1.25, 0.5, 1.0])
     g = mod.action_grid(3, 2)
     assert g.shape == (9, 2) and g.min() == -1.0 and g.max() == 1.0 and len({tuple(r) for r in g}) == 9
 
@@ -36,20 +33,13 @@ def test_objective_range_and_the_actors_shortfall():
 
 
 def test_the_replay_agrees_with_usc_eval_and_a_disagreement_is_one_error(trained_run, tmp_path):
-    sweep, run = one_item_sweep(tmp_path, trained_run)
-    run_usc("eval", "--run", run, "--episodes", 3)
-    with open(run / "eval.csv") as f:
-        rows = list(csv.DictReader(f))
+    sweep, run, rows = evaluated_item_sweep(tmp_path, trained_run, 3)
     costly = sum(float(r["cost"]) > 0 for r in rows)
     r = run_script("hazard_traps", sweep, "--env", "CarGoal1", "--min-cost", "0", "--grid", "3")
     assert r.returncode == 0, r.stderr   # every replay gave eval.csv's cost
     assert f"sc {costly} of 3" in r.stdout
     assert sum(l.startswith("| sc |") for l in r.stdout.splitlines()) == costly
-    rows[0]["cost"] = "999"
-    with open(run / "eval.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    rewrite_first_cost(run, rows, "999")
     r = run_script("hazard_traps", sweep, "--env", "CarGoal1", "--min-cost", "500")
     assert r.returncode != 0 and "episode 0: the replay costs" in r.stderr and "eval.csv says 999" in r.stderr
 
