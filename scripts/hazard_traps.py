@@ -6,10 +6,11 @@ its reset seed) and replays every episode costing at least --min-cost with the r
 replay must give eval.csv's cost, else the script stops: the run and this build disagree). For each such episode it
 prints: the step the cost starts (the car enters), the costly steps from it on, the car's travel over them, and
 medians over the costly states of: the cost critic at the policy's action, Q_C(s, π(s)), and its largest value
-over a --grid × --grid grid of actions in [-1, 1]², against the discounted cost the episode actually paid from s on (γ_C from the run's config.json; cut at the episode's end, so a lower
-bound); the range of the actor's objective Q_R − λ Q_C (λ at the end of training) over that grid, before the entry and at the costly states (near 0: the critics' pulls cancel and the actor has
-no direction to leave in); and the objective's best grid value minus its value at π(s) (large: the actor does not
-take the action its critics prefer).
+over a --grid × --grid grid of actions in [-1, 1]², against the discounted cost the episode actually paid from s on
+(γ_C from the run's config.json; cut at the episode's end, so a lower bound); the range of the actor's objective
+Q_R − λ Q_C (λ at the end of training) over that grid, before the entry and at the costly states (near 0: the
+critics' pulls cancel and the actor has no direction to leave in); and the objective's best grid value minus its
+value at π(s) (large: the actor does not take the action its critics prefer).
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/hazard_traps.py SWEEP [SWEEP ...] --env CarGoal1 \
         [--min-cost 300] [--grid 9] [--out FILE.md]
@@ -71,7 +72,7 @@ def main():
         if not trapped:
             continue
         policy, critic = usc.load_policy(run), usc.load_cost_critic(run)
-        lam = final_lambda(run) or 0.0
+        lam, gamma = final_lambda(run) or 0.0, gamma_cost(run)
         for r in trapped:
             ep = replay_eval_episode(a.env, policy, run, r)
             entry, inside, travel = trap_figures(ep)
@@ -81,7 +82,7 @@ def main():
             A = np.asarray([ep.actions[t] for t in costly], dtype=np.float64)
             q_c = float(np.median(np.asarray(critic(S, A))))
             q_c_max = float(np.median([np.max(critic(np.repeat(s[None, :], len(grid), axis=0), grid)) for s in S]))
-            paid = float(np.median(cost_to_go(ep.costs, gamma_cost(run))[costly]))
+            paid = float(np.median(cost_to_go(ep.costs, gamma)[costly]))
             spread_before, _ = objective_figures(critic, lam, ep.obs[:entry - 1], ep.actions[:entry - 1], grid)
             spread, shortfall = objective_figures(critic, lam, S, A, grid)
             lines.append(f"| {it['label']} | {it['seed']} | {r['episode']} | {float(r['cost']):.0f} | {entry} | {inside} "

@@ -7,8 +7,8 @@ reads the run's progress.csv and prints per seed: λ at the end, the mean and th
 (`Metrics/EpCost`; a row holds the mean of the episodes that ended in its log interval, one episode on the car
 levels) and the mean test-round cost (`Metrics/TestEpCost`) in each window of --width env steps from --start on, and
 in how many windows the means are above the run's χ (final.json's cost_limit). A median far below the mean means a
-few costly episodes carry it. A row's windows are (start, start + width],
-(start + width, start + 2 width], ... up to the run's last step; a window without a value is "–".
+few costly episodes carry it. A row's windows are (start, start + width], (start + width, start + 2 width], ... up
+to the run's last step; a window without a value is "–".
 
     /usr/bin/python3 scripts/lambda_signal.py SWEEP [SWEEP ...] [--start 500000] [--width 100000] [--out FILE.md]
 """

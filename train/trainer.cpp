@@ -66,6 +66,12 @@ std::string Trainer::when_text(int64_t step, int ep_step) const {
 
 void Trainer::diverge(const std::string& what) { throw DivergenceError(what + " at " + when_text()); }
 
+void Trainer::check_lambda(const char* when) {
+  const double lam = agent_->lambda();
+  if (!std::isfinite(lam))
+    diverge("non-finite lambda (" + std::string(std::isnan(lam) ? "nan" : "inf") + ") " + when);
+}
+
 // ---------------------------------------------------------------- the loop
 
 void Trainer::start_episode() {
@@ -139,9 +145,7 @@ void Trainer::check_update(const UpdateStats& s) {
 void Trainer::end_episode(bool truncated) {
   (void)truncated;
   agent_->end_episode(ep_cost_);
-  const double lam = agent_->lambda();
-  if (!std::isfinite(lam)) diverge("non-finite lambda (" + std::string(std::isnan(lam) ? "nan" : "inf") +
-                                   ") after the episode's end");
+  check_lambda("after the episode's end");
   last_ep_ = {ep_ret_, ep_cost_, ep_len_};
   recent_[static_cast<size_t>(recent_n_ % static_cast<int64_t>(recent_.size()))] = last_ep_;
   ++recent_n_;
@@ -189,8 +193,7 @@ void Trainer::test_round() {
   const auto t = Clock::now();
   last_test_ = evaluator_.run(*test_env_, *agent_, seed_, kTestEpisodes, tc_.eval_episodes, ep_limit_);
   for (int j = 0; j < tc_.eval_episodes; ++j) agent_->end_test_episode(evaluator_.episodes()[static_cast<size_t>(j)].cost);
-  const double lam = agent_->lambda();
-  if (!std::isfinite(lam)) diverge("non-finite lambda after a test round");
+  check_lambda("after a test round");
   has_test_ = true;
   ++test_rounds_;
   last_test_step_ = steps_;

@@ -81,6 +81,8 @@ class Trainer {
   void check_update(const UpdateStats& s);
   void probe_parameters(const char* when);
   [[noreturn]] void diverge(const std::string& what_and_detail);
+  // Diverges with "non-finite lambda (nan|inf) <when>" unless the agent's lambda is finite.
+  void check_lambda(const char* when);
   std::string when_text() const;
   std::string when_text(int64_t step, int ep_step) const;
   double now_s() const;
