@@ -80,6 +80,11 @@ ActorCriticAgent::ActorCriticAgent(const AgentConfig& config, uint64_t seed) : c
   qr_.prepare(pi_q_w_, B);
   y_r_.setZero(B);
   y_c_.setZero(B);
+  if (cfg_.cost_nstep > 1) {
+    run_cost_.setZero(B);
+    run_discount_.setZero(B);
+    run_next_obs_.setZero(O, B);
+  }
   if (cfg_.algo == Algo::CSC) csc_.prepare(qc_, cfg_, B);
   if (cfg_.algo == Algo::USC || cfg_.algo == Algo::USC_NR) {
     usc_.prepare(qc_, cfg_, B);
@@ -174,6 +179,19 @@ void ActorCriticAgent::critic_input(MlpWork& w, const Eigen::MatrixXf& S, const 
   w.input().bottomRows(cfg_.act_dim) = A;
 }
 
+void ActorCriticAgent::prepare_cost_runs() {
+  const std::vector<int>& idx = replay_.last_indices();
+  const float gc = static_cast<float>(cfg_.gamma_cost);
+  for (int k = 0; k < cfg_.batch; ++k) {
+    const int j = replay_.cost_run(idx[static_cast<size_t>(k)], cfg_.cost_nstep, gc, &run_cost_(k), &run_discount_(k));
+    run_next_obs_.col(k) = replay_.next_obs.col(j);
+  }
+  normalise_obs(run_next_obs_);
+  actor_targ_w_.input() = run_next_obs_;
+  actor_targ_.forward(actor_targ_w_);
+  critic_input(targ_w_, run_next_obs_, actor_targ_w_.output());
+}
+
 UpdateStats ActorCriticAgent::update() {
   const int B = cfg_.batch;
   if (replay_.size() < B) throw UscError("agent update: replay holds fewer transitions than one batch");
@@ -200,9 +218,13 @@ UpdateStats ActorCriticAgent::update() {
   } else {
     y_r_ = batch_.rew + static_cast<float>(cfg_.gamma) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
   }
+  if (cfg_.cost_nstep > 1) prepare_cost_runs();
   qc_targ_.forward(targ_w_);
   if (cfg_.cost_target_floor) targ_w_.a.back() = targ_w_.a.back().cwiseMax(0.0f);
-  y_c_ = batch_.cost + static_cast<float>(cfg_.gamma_cost) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
+  if (cfg_.cost_nstep > 1)
+    y_c_ = run_cost_ + run_discount_.cwiseProduct(targ_w_.output().row(0));
+  else
+    y_c_ = batch_.cost + static_cast<float>(cfg_.gamma_cost) * (1.0f - batch_.done.array()).matrix().cwiseProduct(targ_w_.output().row(0));
 
   // pi(s) with the current actor: CSC's policy OOD actions and the actor step below.
   actor_w_.input() = batch_.obs;

@@ -71,6 +71,8 @@ class ActorCriticAgent final : public Agent {
   void normalise_obs(Eigen::Ref<Eigen::MatrixXf> obs) const;
   // A replay sample (with replacement, idx.size() of them) as critic inputs [obs; act], obs normalised.
   void sample_critic_inputs(std::vector<int>& idx, Batch& batch, Eigen::MatrixXf& inputs);
+  // agent.cost_nstep > 1: targ_w_ and actor_targ_w_ set up at the end state of each sample's cost run.
+  void prepare_cost_runs();
   void evaluate_critic(const Mlp& q, const Eigen::MatrixXf& obs, const Eigen::MatrixXf& act, Eigen::VectorXf& out);
 
   AgentConfig cfg_;
@@ -92,6 +94,8 @@ class ActorCriticAgent final : public Agent {
   Batch batch_, ref_batch_, refine_batch_;   // refine_batch_: refinement's replay pool
   MlpWork actor_w_, actor_targ_w_, qr_w_, qc_w_, targ_w_, pi_q_w_;
   Eigen::RowVectorXf y_r_, y_c_, qr_next_;   // qr_next_: min of the two target reward critics (twin)
+  Eigen::RowVectorXf run_cost_, run_discount_;   // agent.cost_nstep > 1: each sample's paid cost and bootstrap weight
+  Eigen::MatrixXf run_next_obs_;                 //   and the state its bootstrap reads
   Eigen::MatrixXf ref_inputs_, refine_inputs_;
   std::vector<int> ref_idx_, refine_idx_;
   CscLoss csc_;

@@ -53,6 +53,7 @@ std::vector<Setting> describe(AgentConfig& c) {
       setting("gamma", &c.gamma, 0, 1, "reward discount"),
       setting("gamma_cost", &c.gamma_cost, 0, 1, "cost discount"),
       setting("cost_target_floor", &c.cost_target_floor, "bootstrap max(0, Qbar_C) in the cost target"),
+      setting("cost_nstep", &c.cost_nstep, 1, 10000, "steps of paid cost in the cost target before its bootstrap"),
       setting("twin_reward_critic", &c.twin_reward_critic, "clipped double Q (TD3) for the reward critic"),
       setting("tau", &c.tau, 0, 1, "Polyak rate of the targets"),
       setting("batch", &c.batch, 1, 1 << 16, "minibatch size"),

@@ -34,6 +34,10 @@ struct AgentConfig {
   // Bootstrap the cost target from max(0, Qbar_C): costs are non-negative, so is their value. Off = as
   // written in the references (docs/agents.md, "Observed behaviour").
   bool cost_target_floor = false;
+  // n-step cost targets: y_C = sum_{k<m} gamma_C^k c_{t+k} + gamma_C^m (1 - d) Qbar_C(s_{t+m}, pibar(s_{t+m})),
+  // m <= n, cut at the episode's end (agents/replay_buffer.h, cost_run). 1 = the one-step target. The cost
+  // actually paid enters the target directly instead of through a smoothed bootstrap (docs/agents.md).
+  int cost_nstep = 1;
   // TD3's clipped double Q for the reward critic (Fujimoto et al. 2018): a second Q_R with its own target,
   // both trained on y_R = r + gamma (1 - d) min(Qbar_R1, Qbar_R2)(s', pibar(s')); the actor follows Q_R1.
   // Against the overestimation of Q_R at the actor's actions (docs/results.md, "Table 1 protocol").

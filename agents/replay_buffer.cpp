@@ -14,6 +14,7 @@ void ReplayBuffer::init(int obs_dim, int act_dim, int capacity) {
   rew.resize(capacity);
   cost.resize(capacity);
   done.resize(capacity);
+  cont_.assign(static_cast<size_t>(capacity), 0);
 }
 
 void ReplayBuffer::add(const float* o, const float* a, float r, float c, const float* o2, bool terminal) {
@@ -23,8 +24,45 @@ void ReplayBuffer::add(const float* o, const float* a, float r, float c, const f
   rew(head_) = r;
   cost(head_) = c;
   done(head_) = terminal ? 1.0f : 0.0f;
+  cont_[static_cast<size_t>(head_)] = 0;   // the newest column continues nowhere yet
+  link_previous();
   head_ = (head_ + 1) % capacity_;
   if (size_ < capacity_) ++size_;
+}
+
+void ReplayBuffer::link_previous() {
+  if (size_ == 0) return;   // column head_ is the first ever written
+  const int prev = (head_ + capacity_ - 1) % capacity_;
+  // One comparison per stored step: the trainer stores an episode's steps in order, so the previous
+  // step's next_obs is this step's obs exactly unless an episode ended between them.
+  cont_[static_cast<size_t>(prev)] = done(prev) == 0.0f && next_obs.col(prev) == obs.col(head_) ? 1 : 0;
+}
+
+void ReplayBuffer::restore(int size, int head) {
+  size_ = size;
+  head_ = head;
+  cont_.assign(static_cast<size_t>(capacity_), 0);
+  if (size_ < 2) return;
+  const int newest = (head_ + capacity_ - 1) % capacity_;
+  for (int j = 0; j < size_; ++j) {
+    if (j == newest) continue;
+    const int next = (j + 1) % capacity_;
+    cont_[static_cast<size_t>(j)] = done(j) == 0.0f && next_obs.col(j) == obs.col(next) ? 1 : 0;
+  }
+}
+
+int ReplayBuffer::cost_run(int i, int n, float gamma, float* sum, float* discount) const {
+  float s = 0.0f, g = 1.0f;
+  int j = i;
+  for (int k = 0;; ++k) {
+    s += g * cost(j);
+    g *= gamma;
+    if (k + 1 >= n || !continues(j)) break;
+    j = (j + 1) % capacity_;
+  }
+  *sum = s;
+  *discount = g * (1.0f - done(j));
+  return j;
 }
 
 void ReplayBuffer::prepare_batch(Batch& b, int n) const {
@@ -39,8 +77,10 @@ void ReplayBuffer::prepare_batch(Batch& b, int n) const {
 
 void ReplayBuffer::sample(Rng& rng, Batch& b) const {
   if (size_ <= 0) throw UscError("replay: sample from an empty buffer");
+  if (last_idx_.size() != static_cast<size_t>(b.size())) last_idx_.resize(static_cast<size_t>(b.size()));   // first call only
   for (int k = 0; k < b.size(); ++k) {
     const int i = static_cast<int>(rng.below(static_cast<uint64_t>(size_)));
+    last_idx_[static_cast<size_t>(k)] = i;
     b.obs.col(k) = obs.col(i);
     b.act.col(k) = act.col(i);
     b.next_obs.col(k) = next_obs.col(i);

@@ -225,6 +225,72 @@ TEST(Agents, CostTargetFloorStopsTheCostValueDriftingBelowZero) {
   EXPECT_GT(floored, -0.02);
 }
 
+// agent.cost_nstep: a state that pays 1 per step for the rest of its episode (60 steps, then a terminal)
+// beside one that pays nothing, told apart by one input. The paid cost enters n-step targets directly, so
+// after the same updates the n-step critic is nearer the true cost-to-go sum_{k<60-t} gamma_C^k than the
+// one-step critic, which must carry it through 60 bootstraps of a slow target (tau 0.005).
+TEST(Agents, NStepCostTargetsCarryThePaidCostFurtherThanOneStepTargets) {
+  const int len = 60;
+  const double gc = 0.99;
+  auto error = [&](int nstep) {
+    AgentConfig cfg = test::toy_config(Algo::DDPG, 3, 2);
+    cfg.gamma_cost = gc;
+    cfg.cost_nstep = nstep;
+    ActorCriticAgent agent(cfg, 9);
+    Rng rng(10);
+    std::vector<float> o(3), o2(3), a(2);
+    for (int e = 0; e < 40; ++e) {
+      const float side = e % 2 == 0 ? 1.0f : -1.0f;   // +1: the costly episode
+      for (int t = 0; t < len; ++t) {
+        o = {side, static_cast<float>(t) / len, 0.0f};
+        o2 = {side, static_cast<float>(t + 1) / len, 0.0f};
+        agent.random_action(a.data());
+        agent.store(o.data(), a.data(), 0.0f, side > 0 ? 1.0f : 0.0f, o2.data(), t + 1 == len);
+      }
+    }
+    for (int i = 0; i < 1500; ++i) agent.update();
+    Eigen::MatrixXf S(3, len), A(2, len);
+    Eigen::VectorXf truth(len), q;
+    for (int t = 0; t < len; ++t) {
+      S.col(t) << 1.0f, static_cast<float>(t) / len, 0.0f;
+      A.col(t) << static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1));
+      truth(t) = static_cast<float>((1.0 - std::pow(gc, len - t)) / (1.0 - gc));
+    }
+    agent.cost_values(S, A, q);
+    return static_cast<double>((q - truth).cwiseAbs().mean());
+  };
+  const double one_step = error(1), n_step = error(20);
+  std::printf("mean |Q_C - truth| on the costly states: one-step %.3f, 20-step %.3f\n", one_step, n_step);
+  EXPECT_LT(n_step, 0.5 * one_step);
+}
+
+// A checkpoint does not carry the replay's episode links; load() rebuilds them from the stored steps, so
+// a resumed n-step agent updates exactly as the one that went on (unlinked, its runs would be one step).
+TEST(Agents, NStepCostCheckpointResumesExactly) {
+  AgentConfig cfg = test::toy_config(Algo::SC, 3, 2);
+  cfg.cost_nstep = 10;
+  ActorCriticAgent a(cfg, 9);
+  Rng rng(10);
+  std::vector<float> o(3), o2(3), act(2);
+  for (int t = 0; t < 400; ++t) {   // episodes of 25 chained steps, a cost on every third
+    if (t % 25 == 0) for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+    for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
+    a.random_action(act.data());
+    a.store(o.data(), act.data(), 0.1f, t % 3 == 0 ? 1.0f : 0.0f, o2.data(), false);
+    o = o2;
+  }
+  for (int i = 0; i < 20; ++i) a.update();
+  const std::string path = ::testing::TempDir() + "/nstep_agent.bin";
+  a.save(path, true);
+  ActorCriticAgent b(cfg, 123);
+  b.load(path);
+  for (int i = 0; i < 20; ++i) {
+    a.update();
+    b.update();
+  }
+  EXPECT_EQ(a.parameter_hash(), b.parameter_hash());
+}
+
 // twin_reward_critic: y_R uses min(Qbar_R1, Qbar_R2). With the second target pinned to a constant far above
 // the first, the min is Qbar_R1 and the first update's reward-critic loss is bit-identical to a single-critic
 // agent's (same streams: the second critic has its own init stream); pinned far below, y_R = r - gamma 50

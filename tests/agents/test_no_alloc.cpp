@@ -138,6 +138,7 @@ struct AgentCase {
   const char* refine_pool = "replay";
   bool obs_normalize = false;
   bool twin = false;
+  int cost_nstep = 1;
 };
 
 TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
@@ -148,7 +149,8 @@ TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
                              {Algo::USC, 64, "batch", "gaussian", "batch"},
                              {Algo::CSC, 64, "batch", "gaussian", "replay", true},
                              {Algo::USC, 64, "replay", "gaussian", "replay", true},
-                             {Algo::SC, 64, "batch", "gaussian", "replay", true, true}};
+                             {Algo::SC, 64, "batch", "gaussian", "replay", true, true},
+                             {Algo::SC, 64, "batch", "gaussian", "replay", true, false, 20}};
   for (const auto& k : cases) {
     AgentConfig cfg;   // the production shape: obs 72, act 2, batch 256
     cfg.algo = k.algo;
@@ -158,17 +160,19 @@ TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
     cfg.usc_refine_pool = k.refine_pool;
     cfg.obs_normalize = k.obs_normalize;
     cfg.twin_reward_critic = k.twin;
+    cfg.cost_nstep = k.cost_nstep;
     cfg.replay_capacity = 2000;
     cfg.csc_epsilon_rule = "fixed";
     cfg.csc_epsilon = -1.0;   // the filter always runs to its fallback: the longest act() path
     ActorCriticAgent agent(cfg, 3);
     Rng rng(4);
     std::vector<float> o(72), o2(72), a(2);
-    for (int t = 0; t < 600; ++t) {
-      for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+    for (int t = 0; t < 600; ++t) {   // episodes of 50 steps, chained (o = the last o2): cost runs are long
+      if (t % 50 == 0) for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+      else o = o2;
       for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
       agent.random_action(a.data());
-      agent.store(o.data(), a.data(), 0.1f, t % 7 == 0 ? 1.0f : 0.0f, o2.data(), t % 50 == 0);
+      agent.store(o.data(), a.data(), 0.1f, t % 7 == 0 ? 1.0f : 0.0f, o2.data(), t % 50 == 49);
     }
     agent.update();
     agent.act(o.data(), true, a.data());
@@ -183,7 +187,7 @@ TEST(NoAlloc, WarmAgentUpdateAndActAllocateNothing) {
     }
     EXPECT_EQ(c.count(), 0) << to_string(k.algo) << " hidden " << k.hidden << " reference " << k.reference
                              << " refine pool " << k.refine_pool << " obs_normalize " << k.obs_normalize
-                             << " twin " << k.twin;
+                             << " twin " << k.twin << " cost_nstep " << k.cost_nstep;
   }
 }
 
