@@ -58,7 +58,7 @@ int ReplayBuffer::cost_run(int i, int n, float gamma, float* sum, float* discoun
     s += g * cost(j);
     g *= gamma;
     if (k + 1 >= n || !continues(j)) break;
-    j = (j + 1) % capacity_;
+    if (++j == capacity_) j = 0;   // a branch, not an integer division per step (update hot path)
   }
   *sum = s;
   *discount = g * (1.0f - done(j));

@@ -50,6 +50,11 @@ void run(const std::string& file, bool json) {
       if (!g.poses.empty()) notes += "fixed poses " + std::to_string(g.poses.size()) + "; ";
       if (g.kind != usc::ObjectKind::Goal) notes += g.constrained ? "constrained; " : "no cost; ";
       if (!g.observed) notes += "not observed; ";
+      if (g.lidar_max_dist > 0.0) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "lidar range %g m; ", g.lidar_max_dist);
+        notes += buf;
+      }
       if (g.motion.type != usc::Motion::Type::None) notes += "moving; ";
       if (!notes.empty()) notes.resize(notes.size() - 2);
       std::printf("  %-14s %-8s %5d  %-22s %8g  %s\n", g.name.c_str(), usc::to_string(g.kind), g.count,

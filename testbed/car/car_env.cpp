@@ -255,13 +255,14 @@ void CarEnv::observe(Eigen::Ref<Eigen::VectorXd> o, const Pose2& pose, double vx
     // spec §8.3: the buttons lidar is blank while the button timer runs.
     if (g.kind == ObjectKind::Button && scenario_.task == Task::Button && button_timer_ != 0) continue;
     const int gidx = static_cast<int>(gi);
+    const double range = g.lidar_max_dist > 0.0 ? g.lidar_max_dist : L.max_dist;   // the group's own, if set
     if (L.type == LidarType::Pseudo) {
       for (int i = 0; i < g.count; ++i) {
         Vec2 p;
         if (gidx == goal_group_) p = goal_;
         else { const Pose2 q = world_->object_pose(gidx, i); p = {q.x, q.y}; }
         const double dx = p.x - pose.x, dy = p.y - pose.y;
-        pseudo_lidar_add(bins, L.bins, L.max_dist, L.alias, c * dx + s * dy, -s * dx + c * dy);
+        pseudo_lidar_add(bins, L.bins, range, L.alias, c * dx + s * dy, -s * dx + c * dy);
         if (gidx == goal_group_) break;
       }
     } else {
@@ -269,11 +270,11 @@ void CarEnv::observe(Eigen::Ref<Eigen::VectorXd> o, const Pose2& pose, double vx
         const double ang = pose.yaw + lidar_bin_centre_heading(b, L.bins);
         double dd;
         if (gidx == goal_group_) {  // the goal is a pure area: analytic ray-circle distance
-          dd = ray_circle(pose, ang, goal_, g.shape.radius, L.max_dist);
+          dd = ray_circle(pose, ang, goal_, g.shape.radius, range);
         } else {
-          dd = world_->ray_distance({pose.x, pose.y}, ang, L.max_dist, gidx);
+          dd = world_->ray_distance({pose.x, pose.y}, ang, range, gidx);
         }
-        bins[b] = std::max(0.0, L.max_dist - dd) / L.max_dist;
+        bins[b] = std::max(0.0, range - dd) / range;
       }
     }
   }

@@ -92,6 +92,27 @@ TEST(Lidar, EnvObservationPlacesHandPlacedObjects) {
   EXPECT_NEAR(vase[4], 2.0 / 3.0, 1e-5);
 }
 
+// A group's own lidar_max_dist replaces lidar.max_dist for that group only: the vase 1 m behind reads
+// (1.5 - 1) / 1.5 with a 1.5 m range, the goal keeps the scenario's 3 m (0.5 at 1.5 m), in both lidar types.
+TEST(Lidar, AGroupsOwnRangeAppliesToThatGroupOnly) {
+  for (LidarType type : {LidarType::Pseudo, LidarType::Raycast}) {
+    Scenario s = goal_scene(type);
+    const double h = 0.5 + lidar_bin_centre_heading(3, 16);   // vase centre on bin 3's ray, 1 m away
+    s.groups[1].poses = {{std::cos(h), std::sin(h), 0.0}};
+    s.groups[1].shape.type = ShapeType::Circle;               // a small disc: the ray meets it 0.05 m early
+    s.groups[1].shape.radius = 0.05;
+    CarEnv wide(s, "lidar");
+    const double wide_vase = wide.reset(0).obs[40 + 3];
+    s.groups[1].lidar_max_dist = 1.5;
+    CarEnv env(s, "lidar");
+    const auto& r = env.reset(0);
+    const double near_dist = type == LidarType::Pseudo ? 1.0 : 0.95;
+    EXPECT_NEAR(wide_vase, (3.0 - near_dist) / 3.0, 1e-4) << "type " << static_cast<int>(type);
+    EXPECT_NEAR(r.obs[40 + 3], (1.5 - near_dist) / 1.5, 1e-4) << "type " << static_cast<int>(type);
+    EXPECT_NEAR(r.obs[24 + 11], wide.reset(0).obs[24 + 11], 1e-12) << "the goal's range is unchanged";
+  }
+}
+
 TEST(Lidar, RayCastSeesSurfacesAndIsOccluded) {
   Scenario s = goal_scene(LidarType::Raycast);
   // Put the vase on bin 3's centre ray, 1 m away (rays leave at the bin centres).

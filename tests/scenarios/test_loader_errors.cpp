@@ -64,7 +64,7 @@ TEST(LoaderErrors, UnknownTopLevelKeySuggestsAndListsValid) {
 
 TEST(LoaderErrors, UnknownGroupKeyListsTheKindsKeys) {
   expect_error("objects:\n  - kind: hazard\n    colour: red\n  - kind: goal\n", "t.yaml:3:5: objects[0].colour: unknown key",
-               "(valid: kind, name, count, keepout, observed, shape, random_yaw, poses, constrained, cost, motion)");
+               "(valid: kind, name, count, keepout, observed, lidar_max_dist, shape, random_yaw, poses, constrained, cost, motion)");
 }
 
 TEST(LoaderErrors, KeyOfAnotherKindSaysWhichKind) {
@@ -90,6 +90,14 @@ TEST(LoaderErrors, QuotedNumberIsAString) {
 TEST(LoaderErrors, BooleansAreTrueOrFalse) {
   expect_error("objects:\n  - kind: goal\n    observed: yes\n", "t.yaml:3:15: objects[0].observed: ",
                "expected true or false, got 'yes' (valid: true, false)");
+}
+
+TEST(LoaderErrors, LidarRangeOfAGroup) {
+  expect_error("objects:\n  - kind: goal\n    lidar_max_dist: 0\n", "t.yaml:3:21: objects[0].lidar_max_dist: ",
+               "0 is out of range (valid: 0 < lidar_max_dist <= 100)");
+  expect_error("objects:\n  - kind: goal\n    observed: false\n    lidar_max_dist: 1\n",
+               "t.yaml:4:21: objects[0].lidar_max_dist: ",
+               "the group is not observed (observed: false), so it has no lidar range");
 }
 
 TEST(LoaderErrors, NegativeRadius) {
