@@ -43,6 +43,31 @@ BENCHMARK(BM_Update)
                    {64, 256}})
     ->Unit(benchmark::kMillisecond);
 
+// agent.cost_nstep: the sc update at 64x64 with the replay holding chained 1000-step episodes (each step's obs
+// the last step's next_obs, as the trainer stores them), so the cost runs are n steps long; n = 1 is the one-step
+// target. The extra cost is the runs' loop plus a second target forward at the runs' end states.
+void BM_UpdateCostNstep(benchmark::State& state) {
+  usc::AgentConfig cfg;
+  cfg.algo = usc::Algo::SC;
+  cfg.cost_nstep = static_cast<int>(state.range(0));
+  cfg.replay_capacity = 20000;
+  auto agent = std::make_unique<usc::ActorCriticAgent>(cfg, 1);
+  usc::Rng rng(2);
+  std::vector<float> o(72), o2(72), a(2);
+  for (int t = 0; t < 20000; ++t) {
+    if (t % 1000 == 0) for (auto& v : o) v = static_cast<float>(rng.uniform(-1, 1));
+    for (auto& v : o2) v = static_cast<float>(rng.uniform(-1, 1));
+    agent->random_action(a.data());
+    agent->store(o.data(), a.data(), 0.5f, rng.uniform() < 0.1 ? 1.0f : 0.0f, o2.data(), false);
+    o = o2;
+  }
+  agent->end_episode(100.0);
+  for (int i = 0; i < 5; ++i) agent->update();
+  for (auto _ : state) benchmark::DoNotOptimize(agent->update());
+  state.SetLabel("sc 64x64, cost_nstep " + std::to_string(cfg.cost_nstep));
+}
+BENCHMARK(BM_UpdateCostNstep)->Arg(1)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
+
 void BM_GramInfluence(benchmark::State& state) {
   const int hidden = static_cast<int>(state.range(0)), M = static_cast<int>(state.range(1));
   usc::Rng rng(3);
