@@ -3,7 +3,7 @@
 
 The Lagrange reads the training episodes (exploration noise included) unless `agent.lambda.signal: test` makes it
 read the test rounds (docs/agents.md). For each finished constrained item of the sweeps (any agent but ddpg), this
-reads the run's progress.csv and prints per seed: λ at the end, the mean and the median training-episode cost
+reads the run's progress.csv and prints per env and seed: λ at the end, the mean and the median training-episode cost
 (`Metrics/EpCost`; a row holds the mean of the episodes that ended in its log interval, one episode on the car
 levels) and the mean test-round cost (`Metrics/TestEpCost`) in each window of --width env steps from --start on, and
 in how many windows the means are above the run's χ (final.json's cost_limit). A median far below the mean means a
@@ -64,12 +64,12 @@ def main():
         train = window_means(rows, "Metrics/EpCost", args.start, args.width)
         median = window_means(rows, "Metrics/EpCost", args.start, args.width, statistics.median)
         test = window_means(rows, "Metrics/TestEpCost", args.start, args.width)
-        lines.append(f"| {it['label']} | {it['seed']} | {final_lambda(run):.3f} | {cells(train)} | {above(train, chi)} "
+        lines.append(f"| {it['env']} | {it['label']} | {it['seed']} | {final_lambda(run):.3f} | {cells(train)} | {above(train, chi)} "
                      f"| {cells(median)} | {cells(test)} | {above(test, chi)} |\n")
     if not lines:
         sys.exit(f"lambda_signal: no finished constrained item in {', '.join(args.sweeps)}")
-    head = (f"| row | seed | λ end | training-episode cost per {args.width} steps from {args.start} | above χ "
-            "| its median | test-round cost | above χ |\n|---|---:|---:|---|---:|---|---|---:|\n")
+    head = (f"| env | row | seed | λ end | training-episode cost per {args.width} steps from {args.start} | above χ "
+            "| its median | test-round cost | above χ |\n|---|---|---:|---:|---|---:|---|---|---:|\n")
     emit(head + "".join(lines), args.out)
 
 

@@ -46,7 +46,7 @@ def test_a_constrained_item_is_one_row_and_ddpg_is_left_out(tmp_path):
     cells = [c.strip() for c in rows[0].strip("|").split("|")]
     # Windows (0,30], (30,60]: training costs 100, 0, 2 (mean 34, median 2) and 90, 0, 1 (30.3, 1); tests 30 and
     # 10, 70 (40).
-    assert cells == ["sc", "5", "0.250", "34, 30", "2 / 2", "2, 1", "30, 40", "2 / 2"]
+    assert cells == ["CarGoal1", "sc", "5", "0.250", "34, 30", "2 / 2", "2, 1", "30, 40", "2 / 2"]
 
 
 def test_errors_name_the_problem(tmp_path):
