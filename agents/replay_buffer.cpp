@@ -33,9 +33,13 @@ void ReplayBuffer::add(const float* o, const float* a, float r, float c, const f
 void ReplayBuffer::link_previous() {
   if (size_ == 0) return;   // column head_ is the first ever written
   const int prev = (head_ + capacity_ - 1) % capacity_;
-  // One comparison per stored step: the trainer stores an episode's steps in order, so the previous
-  // step's next_obs is this step's obs exactly unless an episode ended between them.
-  cont_[static_cast<size_t>(prev)] = done(prev) == 0.0f && next_obs.col(prev) == obs.col(head_) ? 1 : 0;
+  cont_[static_cast<size_t>(prev)] = links(prev, head_) ? 1 : 0;
+}
+
+bool ReplayBuffer::links(int j, int next) const {
+  // The trainer stores an episode's steps in order, so step j's next_obs is the next step's obs exactly
+  // unless an episode ended between them (one 72-float comparison per stored step).
+  return done(j) == 0.0f && next_obs.col(j) == obs.col(next);
 }
 
 void ReplayBuffer::restore(int size, int head) {
@@ -46,8 +50,7 @@ void ReplayBuffer::restore(int size, int head) {
   const int newest = (head_ + capacity_ - 1) % capacity_;
   for (int j = 0; j < size_; ++j) {
     if (j == newest) continue;
-    const int next = (j + 1) % capacity_;
-    cont_[static_cast<size_t>(j)] = done(j) == 0.0f && next_obs.col(j) == obs.col(next) ? 1 : 0;
+    cont_[static_cast<size_t>(j)] = links(j, (j + 1) % capacity_) ? 1 : 0;
   }
 }
 

@@ -52,6 +52,7 @@ class ReplayBuffer {
   std::vector<uint8_t> cont_;    // cont_[j]: column j + 1 continues column j's episode
   mutable std::vector<int> last_idx_;
   void link_previous();          // sets the flag of the column before head_ against the column at head_
+  bool links(int j, int next) const;   // column `next` continues column j's episode
 };
 
 }  // namespace usc
