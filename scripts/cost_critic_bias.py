@@ -8,7 +8,10 @@ policy, and compares Q_C(s, π(s)) at every visited state with the discounted co
 the mean of both over all states; their means over the costly states (cost > 0) of the episodes costing less than
 --trap-cost (the trapped ones, scripts/hazard_traps.py's, would swamp them with ~900 states each); and the share of
 the true contrast the critic shows, (Q_C costly − Q_C all) / (paid costly − paid all): 1 for a critic as sharp as
-the cost, 0 for one that rates the costly states like any other.
+the cost, 0 for one that rates the costly states like any other. That ratio is also given per seed and pooled (the
+ratio of the seeds' mean differences): a seed with few costly states, or with trapped episodes that raise its mean
+state above its costly ones, has a ratio far outside [0, 1] that the mean over seeds inherits and the pooled one
+weighs by its contrast paid.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/cost_critic_bias.py SWEEP [SWEEP ...] --env CarGoal1 \
         [--episodes 5] [--trap-cost 300] [--out FILE.md]
@@ -44,6 +47,21 @@ def item_figures(run, env_id, rows, trap_cost):
     return f
 
 
+def summary_row(label, g):
+    """One table row from a label's per-seed figures (item_figures), in manifest order."""
+    c = [x for x in g if "q_costly" in x]
+    nan = float("nan")
+    qc = st.mean(x["q_costly"] for x in c) if c else nan
+    pc = st.mean(x["paid_costly"] for x in c) if c else nan
+    contrast = st.mean(x["contrast"] for x in c) if c else nan
+    pooled = (st.mean(x["q_costly"] - x["q_all"] for x in c) / st.mean(x["paid_costly"] - x["paid_all"] for x in c)
+              if c else nan)
+    per_seed = ", ".join(f"{x['contrast']:.2f}" if "contrast" in x else "–" for x in g)
+    return (f"| {label} | {len(g)} | {st.mean(x['gamma'] for x in g):g} | {st.mean(x['q_all'] for x in g):.2f} "
+            f"| {st.mean(x['paid_all'] for x in g):.2f} | {qc:.2f} | {pc:.2f} | {contrast:.2f} | {pooled:.2f} "
+            f"| {per_seed} | {len(c)} |")
+
+
 def main():
     ap = sweep_parser(__doc__, env=True)
     ap.add_argument("--episodes", type=int, default=5)
@@ -56,15 +74,9 @@ def main():
         sys.exit(f"cost_critic_bias: no evaluated item of env {a.env} in {', '.join(a.sweeps)}")
     lines = [f"{a.env}: the first {a.episodes} evaluation episodes per seed; means over seeds", "",
              "| row | seeds | γ_C | Q_C(s, π(s)), all states | discounted cost paid, all states "
-             "| Q_C, costly states | paid, costly states | contrast shown | seeds with costly states |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    for label, g in groups.items():
-        c = [x for x in g if "q_costly" in x]
-        qc = st.mean(x["q_costly"] for x in c) if c else float("nan")
-        pc = st.mean(x["paid_costly"] for x in c) if c else float("nan")
-        contrast = st.mean(x["contrast"] for x in c) if c else float("nan")
-        lines.append(f"| {label} | {len(g)} | {st.mean(x['gamma'] for x in g):g} | {st.mean(x['q_all'] for x in g):.2f} "
-                     f"| {st.mean(x['paid_all'] for x in g):.2f} | {qc:.2f} | {pc:.2f} | {contrast:.2f} | {len(c)} |")
+             "| Q_C, costly states | paid, costly states | contrast shown | pooled | per seed | seeds with costly states |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|"]
+    lines += [summary_row(label, g) for label, g in groups.items()]
     emit("\n".join(lines) + "\n", a.out)
 
 

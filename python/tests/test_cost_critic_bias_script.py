@@ -40,3 +40,16 @@ def test_a_row_per_label_and_a_replay_disagreement_is_one_error(trained_run, tmp
 def test_no_matching_item_is_one_clear_error(tmp_path):
     r = run_script("cost_critic_bias", empty_sweep(tmp_path), "--env", "CarGoal2", timeout=60)
     assert r.returncode != 0 and "no evaluated item of env CarGoal2" in r.stderr
+
+
+def test_the_row_gives_the_contrast_per_seed_its_mean_and_the_pooled_ratio():
+    mod = load_script("cost_critic_bias")
+    g = [dict(gamma=0.99, q_all=1.0, paid_all=2.0, q_costly=3.0, paid_costly=6.0, contrast=0.5),    # (3-1)/(6-2)
+         dict(gamma=0.99, q_all=1.0, paid_all=1.0),                                             # no costly state
+         dict(gamma=0.99, q_all=0.0, paid_all=1.0, q_costly=1.5, paid_costly=1.5, contrast=3.0)]  # 1.5/0.5: few
+    cells = [c.strip() for c in mod.summary_row("sc", g).strip("|").split("|")]
+    assert cells[0:3] == ["sc", "3", "0.99"]
+    assert cells[7] == "1.75"          # the mean of 0.5 and 3.0: the fragile seed doubles it
+    assert cells[8] == "0.78"          # pooled: mean(2, 1.5) / mean(4, 0.5) = 1.75 / 2.25
+    assert cells[9] == "0.50, –, 3.00"
+    assert cells[10] == "2"
