@@ -16,6 +16,8 @@ import os
 import shutil
 import sys
 
+from sweep_files import sweep_items   # scripts/sweep_files.py (this folder is on sys.path when run)
+
 COPIED = ("config.json", "progress.csv", "metrics.jsonl")
 
 
@@ -23,12 +25,12 @@ def fail(msg):
     sys.exit(f"extend_sweep.py: {msg}")
 
 
-def manifest_items(sweep):
+def items_and_runs(sweep):
+    """sweep_items of one planned sweep, with a clear error when it is not planned."""
     path = os.path.join(sweep, "manifest.json")
     if not os.path.exists(path):
         fail(f"{path}: no such file (plan the sweep first: usc sweep plan GRID --out {sweep})")
-    with open(path) as f:
-        return json.load(f)["items"]
+    return list(sweep_items([sweep]))
 
 
 def key(it):
@@ -56,18 +58,16 @@ def main():
     ap.add_argument("--dry-run", action="store_true", help="say what would be copied, copy nothing")
     a = ap.parse_args()
     old = {}
-    for it in manifest_items(a.old):
-        old.setdefault(key(it), it)
+    for it, run in items_and_runs(a.old):
+        old.setdefault(key(it), (it, run))
     plan = []
-    for it in manifest_items(a.new):
-        new_run = os.path.join(a.new, "runs", it["id"], "run")
-        src = old.get(key(it))
+    for it, new_run in items_and_runs(a.new):
+        src, old_run = old.get(key(it), (None, None))
         if os.path.exists(new_run):
             print(f"item {it['index']} ({it['label']}, seed {it['seed']}): already begun, left as it is")
         elif src is None:
             print(f"item {it['index']} ({it['label']}, seed {it['seed']}): no matching item in {a.old}, starts fresh")
         else:
-            old_run = os.path.join(a.old, "runs", src["id"], "run")
             if src["steps"] >= it["steps"]:
                 fail(f"item {it['index']}: {a.old} item {src['index']} has {src['steps']} steps, not fewer than "
                      f"{it['steps']}; extend_sweep.py only lengthens runs")

@@ -7,7 +7,7 @@ from conftest import SMALL_RUN, run_usc
 
 
 def rows_without_time(run, drop):
-    """progress.csv without the wall-clock columns and the given ones (the cost critic's, λ's)."""
+    """progress.csv without the wall-clock columns and the given ones (λ's)."""
     lines = (run / "progress.csv").read_text().splitlines()
     head = lines[0].split(",")
     keep = [i for i, h in enumerate(head) if not h.startswith("Time") and h not in drop]
