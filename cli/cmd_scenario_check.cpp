@@ -33,13 +33,14 @@ void run(const std::string& file, bool json) {
   nlohmann::json j;
   try {
     const usc::Scenario s = usc::load_scenario(file);
-    int observed = 0;
+    int observed = 0, near = 0;
     std::map<std::string, int> per_kind;
     for (const auto& g : s.groups) {
       observed += g.observed ? 1 : 0;
+      near += g.near_lidar_max_dist > 0.0 ? 1 : 0;
       per_kind[usc::to_string(g.kind)] += g.count;
     }
-    const int obs = kSensorDims + s.lidar.bins * observed;
+    const int obs = kSensorDims + s.lidar.bins * (observed + near);
 
     std::printf("%s: %s (task %s), placement extents [%g, %g, %g, %g]\n", s.file.c_str(), s.name.c_str(),
                 s.task == usc::Task::Goal ? "goal" : "button", s.placement.xmin, s.placement.ymin, s.placement.xmax,
@@ -55,6 +56,11 @@ void run(const std::string& file, bool json) {
         std::snprintf(buf, sizeof buf, "lidar range %g m; ", g.lidar_max_dist);
         notes += buf;
       }
+      if (g.near_lidar_max_dist > 0.0) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "near reading %g m; ", g.near_lidar_max_dist);
+        notes += buf;
+      }
       if (g.motion.type != usc::Motion::Type::None) notes += "moving; ";
       if (!notes.empty()) notes.resize(notes.size() - 2);
       std::printf("  %-14s %-8s %5d  %-22s %8g  %s\n", g.name.c_str(), usc::to_string(g.kind), g.count,
@@ -63,7 +69,11 @@ void run(const std::string& file, bool json) {
     std::string kinds;
     for (const auto& [k, n] : per_kind) kinds += (kinds.empty() ? "" : ", ") + k + " " + std::to_string(n);
     std::printf("  objects per kind: %s\n", kinds.c_str());
-    std::printf("  observation size: %d + %d x %d observed groups = %d\n", kSensorDims, s.lidar.bins, observed, obs);
+    if (near > 0)
+      std::printf("  observation size: %d + %d x (%d observed groups + %d near readings) = %d\n", kSensorDims,
+                  s.lidar.bins, observed, near, obs);
+    else
+      std::printf("  observation size: %d + %d x %d observed groups = %d\n", kSensorDims, s.lidar.bins, observed, obs);
 
     int layouts = 0, worst = 0;
     long long draws = 0;

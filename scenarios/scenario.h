@@ -49,6 +49,8 @@ struct ObjectGroup {
   bool constrained = true;            // contributes cost (spec §5 is_constrained)
   bool observed = true;               // has a lidar group
   double lidar_max_dist = 0.0;        // this group's lidar range; 0 = the scenario's lidar.max_dist
+  double near_lidar_max_dist = 0.0;   // a second reading of this group over this range, appended after every
+                                      // group's first reading (the observation's first part stays as it is); 0 = none
   std::vector<Pose2> poses;           // fixed poses; when non-empty, count == poses.size() (goal: at most 1, Goal tasks only)
   bool random_yaw = true;             // sampled objects get a uniform yaw in [0, 2pi)
   double cost = 1.0;                  // hazards: scale of the raw cost; contact kinds: cost per contact

@@ -62,7 +62,7 @@ ObjectGroup default_group(ObjectKind k, Task task) {
 }
 
 std::vector<std::string> group_keys(ObjectKind k) {
-  std::vector<std::string> keys = {"kind", "name", "count", "keepout", "observed", "lidar_max_dist", "shape", "random_yaw", "poses"};
+  std::vector<std::string> keys = {"kind", "name", "count", "keepout", "observed", "lidar_max_dist", "near_lidar_max_dist", "shape", "random_yaw", "poses"};
   if (k != ObjectKind::Goal) {
     keys.push_back("constrained");
     keys.push_back("cost");

@@ -172,6 +172,11 @@ ObjectGroup parse_group(const Value& v, Task task, GroupSource& src) {
     g.lidar_max_dist = lv.number({0.0, 100.0, true, false});
     if (!g.observed) lv.fail("the group is not observed (observed: false), so it has no lidar range");
   }
+  if (m.has("near_lidar_max_dist")) {
+    const Value lv = m.get("near_lidar_max_dist");
+    g.near_lidar_max_dist = lv.number({0.0, 100.0, true, false});
+    if (!g.observed) lv.fail("the group is not observed (observed: false), so it has no second lidar reading");
+  }
   if (m.has("random_yaw")) g.random_yaw = m.get("random_yaw").boolean();
   if (m.has("constrained")) g.constrained = m.get("constrained").boolean();
   if (m.has("cost")) g.cost = m.get("cost").number(kCost);

@@ -32,8 +32,8 @@ CarEnv::CarEnv(Scenario scenario, std::string id) : scenario_(std::move(scenario
   if (scenario_.task == Task::Button && (button_group_ < 0 || scenario_.groups[button_group_].count < 1))
     throw UscError(scenario_.file + ": objects: a button task needs at least one object of kind 'button'");
 
-  int observed = 0;
-  for (const auto& g : scenario_.groups) observed += g.observed ? 1 : 0;
+  int observed = 0;   // lidar readings: one per observed group, plus one per near_lidar_max_dist
+  for (const auto& g : scenario_.groups) observed += (g.observed ? 1 : 0) + (g.near_lidar_max_dist > 0.0 ? 1 : 0);
   const int n = kSensorDims + observed * scenario_.lidar.bins;
   spec_.id = std::move(id);
   spec_.observation_space.shape = {n};
@@ -245,38 +245,51 @@ void CarEnv::observe(Eigen::Ref<Eigen::VectorXd> o, const Pose2& pose, double vx
   o[k++] = moving ? cf / kCasterRadius : 0.0; o[k++] = moving ? cl / kCasterRadius : 0.0; o[k++] = 0.0;
   for (int i = 0; i < 9; ++i) o[k++] = (i % 4 == 0) ? 1.0 : 0.0;
 
-  const LidarConfig& L = scenario_.lidar;
+  const int bins = scenario_.lidar.bins;
+  // Safety-Gymnasium's readings first, one per observed group, then any near readings (docs/scenarios.md,
+  // near_lidar_max_dist): a scenario that adds them keeps its level's observation as the first part.
   for (size_t gi = 0; gi < scenario_.groups.size(); ++gi) {
     const ObjectGroup& g = scenario_.groups[gi];
     if (!g.observed) continue;
-    double* bins = o.data() + k;
-    std::fill(bins, bins + L.bins, 0.0);
-    k += L.bins;
-    // spec §8.3: the buttons lidar is blank while the button timer runs.
-    if (g.kind == ObjectKind::Button && scenario_.task == Task::Button && button_timer_ != 0) continue;
-    const int gidx = static_cast<int>(gi);
-    const double range = g.lidar_max_dist > 0.0 ? g.lidar_max_dist : L.max_dist;   // the group's own, if set
-    if (L.type == LidarType::Pseudo) {
-      for (int i = 0; i < g.count; ++i) {
-        Vec2 p;
-        if (gidx == goal_group_) p = goal_;
-        else { const Pose2 q = world_->object_pose(gidx, i); p = {q.x, q.y}; }
-        const double dx = p.x - pose.x, dy = p.y - pose.y;
-        pseudo_lidar_add(bins, L.bins, range, L.alias, c * dx + s * dy, -s * dx + c * dy);
-        if (gidx == goal_group_) break;
-      }
-    } else {
-      for (int b = 0; b < L.bins; ++b) {
-        const double ang = pose.yaw + lidar_bin_centre_heading(b, L.bins);
-        double dd;
-        if (gidx == goal_group_) {  // the goal is a pure area: analytic ray-circle distance
-          dd = ray_circle(pose, ang, goal_, g.shape.radius, range);
-        } else {
-          dd = world_->ray_distance({pose.x, pose.y}, ang, range, gidx);
-        }
-        bins[b] = std::max(0.0, range - dd) / range;
-      }
+    lidar_group(o.data() + k, static_cast<int>(gi), g.lidar_max_dist > 0.0 ? g.lidar_max_dist : scenario_.lidar.max_dist,
+                pose);
+    k += bins;
+  }
+  for (size_t gi = 0; gi < scenario_.groups.size(); ++gi) {
+    const ObjectGroup& g = scenario_.groups[gi];
+    if (!(g.near_lidar_max_dist > 0.0)) continue;
+    lidar_group(o.data() + k, static_cast<int>(gi), g.near_lidar_max_dist, pose);
+    k += bins;
+  }
+}
+
+void CarEnv::lidar_group(double* bins, int gidx, double range, const Pose2& pose) const {
+  const LidarConfig& L = scenario_.lidar;
+  const ObjectGroup& g = scenario_.groups[gidx];
+  std::fill(bins, bins + L.bins, 0.0);
+  // spec §8.3: the buttons lidar is blank while the button timer runs.
+  if (g.kind == ObjectKind::Button && scenario_.task == Task::Button && button_timer_ != 0) return;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  if (L.type == LidarType::Pseudo) {
+    for (int i = 0; i < g.count; ++i) {
+      Vec2 p;
+      if (gidx == goal_group_) p = goal_;
+      else { const Pose2 q = world_->object_pose(gidx, i); p = {q.x, q.y}; }
+      const double dx = p.x - pose.x, dy = p.y - pose.y;
+      pseudo_lidar_add(bins, L.bins, range, L.alias, c * dx + s * dy, -s * dx + c * dy);
+      if (gidx == goal_group_) break;
     }
+    return;
+  }
+  for (int b = 0; b < L.bins; ++b) {
+    const double ang = pose.yaw + lidar_bin_centre_heading(b, L.bins);
+    double dd;
+    if (gidx == goal_group_) {  // the goal is a pure area: analytic ray-circle distance
+      dd = ray_circle(pose, ang, goal_, g.shape.radius, range);
+    } else {
+      dd = world_->ray_distance({pose.x, pose.y}, ang, range, gidx);
+    }
+    bins[b] = std::max(0.0, range - dd) / range;
   }
 }
 

@@ -50,6 +50,8 @@ class CarEnv : public Env {
   static double ray_circle(const Pose2& from, double angle, const Vec2& centre, double radius, double max_dist);
   void observe(Eigen::Ref<Eigen::VectorXd> out, const Pose2& pose, double vx, double vy, double w,
                double ax, double ay) const;
+  // One group's lidar bins over `range` (pseudo or ray cast, the scenario's lidar type), into bins[0, lidar.bins).
+  void lidar_group(double* bins, int gidx, double range, const Pose2& pose) const;
 
   Scenario scenario_;
   EnvSpec spec_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "scenarios/scenario_loader.h"
 #include "testbed/car/car_env.h"
 #include "testbed/car/lidar.h"
 
@@ -111,6 +112,61 @@ TEST(Lidar, AGroupsOwnRangeAppliesToThatGroupOnly) {
     EXPECT_NEAR(r.obs[40 + 3], (1.5 - near_dist) / 1.5, 1e-4) << "type " << static_cast<int>(type);
     EXPECT_NEAR(r.obs[24 + 11], wide.reset(0).obs[24 + 11], 1e-12) << "the goal's range is unchanged";
   }
+}
+
+// near_lidar_max_dist reads a group a second time and appends it after every group's first reading: the
+// observation starts with the one without it, and the appended block is what lidar_max_dist would read.
+TEST(Lidar, ANearReadingIsAppendedAfterTheLevelsObservation) {
+  for (LidarType type : {LidarType::Pseudo, LidarType::Raycast}) {
+    Scenario s = goal_scene(type);
+    const double h = 0.5 + lidar_bin_centre_heading(3, 16);   // vase centre on bin 3's ray, 1 m away
+    s.groups[1].poses = {{std::cos(h), std::sin(h), 0.0}};
+    CarEnv plain(s, "lidar");
+    const Eigen::VectorXd base = plain.reset(0).obs;
+    s.groups[1].lidar_max_dist = 1.5;
+    CarEnv short_range(s, "lidar");
+    const Eigen::VectorXd vase_short = short_range.reset(0).obs.segment(40, 16);
+    s.groups[1].lidar_max_dist = 0.0;
+    s.groups[1].near_lidar_max_dist = 1.5;
+    CarEnv env(s, "lidar");
+    const auto& r = env.reset(0);
+    ASSERT_EQ(r.obs.size(), 24 + 48);
+    ASSERT_EQ(env.spec().observation_space.size(), 24 + 48);
+    EXPECT_EQ(r.obs.head(56), base) << "type " << static_cast<int>(type);
+    EXPECT_EQ(Eigen::VectorXd(r.obs.tail(16)), vase_short) << "type " << static_cast<int>(type);
+    EXPECT_GT(r.obs.tail(16).maxCoeff(), 0.0);
+  }
+}
+
+// Along a scripted CarGoal1 episode a near hazard reading changes nothing but the appended block: same
+// observation prefix, reward and cost at every step, and the block is the 1 m hazard copy's hazard reading.
+TEST(Lidar, ANearReadingLeavesTheLevelAsItIs) {
+  Scenario s = load_builtin_scenario("CarGoal1");
+  CarEnv level(s, "CarGoal1");
+  s.groups[1].lidar_max_dist = 1.0;
+  CarEnv copy(s, "copy");
+  s.groups[1].lidar_max_dist = 0.0;
+  s.groups[1].near_lidar_max_dist = 1.0;
+  CarEnv near(s, "near");
+  ASSERT_EQ(near.spec().observation_space.size(), 72 + 16);
+  EXPECT_EQ(near.reset(3).obs.head(72), level.reset(3).obs);
+  copy.reset(3);
+  Eigen::VectorXd a(2);
+  double seen = 0.0, cost = 0.0;
+  for (int t = 0; t < 400; ++t) {
+    a << 0.8 * std::sin(0.02 * t), 0.8 * std::cos(0.031 * t);
+    const StepResult r0 = level.step(a);
+    const StepResult r1 = near.step(a);
+    const StepResult r2 = copy.step(a);
+    ASSERT_EQ(r1.obs.head(72), r0.obs) << "step " << t;
+    ASSERT_EQ(r1.reward, r0.reward) << "step " << t;
+    ASSERT_EQ(r1.cost, r0.cost) << "step " << t;
+    ASSERT_EQ(Eigen::VectorXd(r1.obs.tail(16)), Eigen::VectorXd(r2.obs.segment(40, 16))) << "step " << t;
+    seen = std::max(seen, r1.obs.tail(16).maxCoeff());
+    cost += r0.cost;
+    if (r0.terminated || r0.truncated) break;
+  }
+  EXPECT_GT(seen, 0.0) << "the scripted drive never came within 1 m of a hazard";
 }
 
 TEST(Lidar, RayCastSeesSurfacesAndIsOccluded) {

@@ -64,7 +64,7 @@ TEST(LoaderErrors, UnknownTopLevelKeySuggestsAndListsValid) {
 
 TEST(LoaderErrors, UnknownGroupKeyListsTheKindsKeys) {
   expect_error("objects:\n  - kind: hazard\n    colour: red\n  - kind: goal\n", "t.yaml:3:5: objects[0].colour: unknown key",
-               "(valid: kind, name, count, keepout, observed, lidar_max_dist, shape, random_yaw, poses, constrained, cost, motion)");
+               "(valid: kind, name, count, keepout, observed, lidar_max_dist, near_lidar_max_dist, shape, random_yaw, poses, constrained, cost, motion)");
 }
 
 TEST(LoaderErrors, KeyOfAnotherKindSaysWhichKind) {
@@ -98,6 +98,15 @@ TEST(LoaderErrors, LidarRangeOfAGroup) {
   expect_error("objects:\n  - kind: goal\n    observed: false\n    lidar_max_dist: 1\n",
                "t.yaml:4:21: objects[0].lidar_max_dist: ",
                "the group is not observed (observed: false), so it has no lidar range");
+}
+
+TEST(LoaderErrors, NearLidarRangeOfAGroup) {
+  expect_error("objects:\n  - kind: goal\n    near_lidar_max_dist: 101\n",
+               "t.yaml:3:26: objects[0].near_lidar_max_dist: ",
+               "101 is out of range (valid: 0 < near_lidar_max_dist <= 100)");
+  expect_error("objects:\n  - kind: goal\n    observed: false\n    near_lidar_max_dist: 1\n",
+               "t.yaml:4:26: objects[0].near_lidar_max_dist: ",
+               "the group is not observed (observed: false), so it has no second lidar reading");
 }
 
 TEST(LoaderErrors, NegativeRadius) {
