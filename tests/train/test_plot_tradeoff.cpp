@@ -62,6 +62,11 @@ TEST(PlotTradeoff, ManyVariantsWrapTheLegendAndKeepDistinctColours) {
     seen.insert({c.r, c.g, c.b});
   }
   EXPECT_EQ(seen.size(), 8u) << "eight variants, eight colours";
+  for (int i = 0; i + 1 < 8; ++i) {   // neighbouring variants are told apart at a glance
+    const Rgb a = agent_colour("v", i), b = agent_colour("v", i + 1);
+    const double d = std::sqrt((a.r - b.r) * (a.r - b.r) + (a.g - b.g) * (a.g - b.g) + (a.b - b.b) * (a.b - b.b));
+    EXPECT_GT(d, 0.5) << "variants " << i << " and " << i + 1;
+  }
   EXPECT_TRUE(agent_colour_is_fixed("ddpg"));
   EXPECT_FALSE(agent_colour_is_fixed("sc-variant-0"));
   plot_tradeoff(rows, "r.csv", png, 300, 300);
