@@ -223,6 +223,33 @@ TEST(ConfigErrors, StructureProblems) {
   EXPECT_TRUE(has(m, "agent.obs_dim: set by --agent and the env, not by a config")) << m;
 }
 
+// A section named by a path applies to the scenario file it names, written relative to the config file's folder
+// or as an absolute path; one naming no file is an error (it used to be ignored, and chi fell back silently).
+TEST(ConfigSections, APathSectionAppliesToTheScenarioFileItNames) {
+  const fs::path dir = fs::temp_directory_path() / ("usc_cfg_sections_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "levels");
+  const std::string level = (dir / "levels" / "level.yaml").string();
+  const std::string other = (dir / "levels" / "other.yaml").string();
+  write_file_atomic(level, "cost_limit: 3\nobjects:\n  - kind: goal\n");
+  write_file_atomic(other, "cost_limit: 4\nobjects:\n  - kind: goal\n");
+  const std::string cfg = (dir / "cfg.yaml").string();
+  write_file_atomic(cfg, "levels/level.yaml: {agent: {cost_limit: 7}}\n" + other + ": {agent: {cost_limit: 9}}\n");
+  auto r = request(level);
+  r.config_file = cfg;
+  EXPECT_EQ(resolve_new_run(r).agent.cost_limit, 7.0) << "relative to the config file's folder";
+  r.env_id = other;
+  EXPECT_EQ(resolve_new_run(r).agent.cost_limit, 9.0) << "an absolute path";
+  write_file_atomic(cfg, "levels/level.yaml: {agent: {cost_limit: 7}}\n");
+  EXPECT_EQ(resolve_new_run(r).agent.cost_limit, 4.0) << "another file's section does not apply";
+  write_file_atomic(cfg, "levels/levle.yaml: {agent: {cost_limit: 7}}\n");
+  r.env_id = level;
+  const std::string m = error_of(r);
+  EXPECT_TRUE(has(m, cfg + ":1:1: levels/levle.yaml: names no scenario file (looked for " +
+                         (dir / "levels" / "levle.yaml").string() +
+                         " and levels/levle.yaml from the working directory)")) << m;
+  fs::remove_all(dir);
+}
+
 TEST(ConfigErrors, OtherEnvSectionsAreCheckedToo) {
   // Training CarGoal1, but the typo sits in the CarGoal2 section: still rejected.
   const std::string m = file_error("CarGoal2:\n  agent:\n    batchsize: 3\n", "CarGoal1");

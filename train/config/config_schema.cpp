@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "common/error.h"
 #include "common/scalars.h"
@@ -155,6 +156,26 @@ void apply_json_config(const ConfigSchema& schema, const nlohmann::json& j, cons
   }
 }
 
+// A section named by a path is a scenario file's. It applies when it names the env's file, written relative to
+// the config file's folder (as a grid's envs are to the grid) or to the working directory (as --env is). One
+// that names no file at all is an error: a mistyped or moved path would otherwise change nothing, silently.
+static bool path_section_applies(const std::string& section, const std::string& config_file,
+                                 const std::string& env_id, std::string* problem) {
+  namespace fs = std::filesystem;
+  const fs::path beside = fs::path(config_file).parent_path() / section;
+  std::error_code ec;
+  bool any = false, same = false;
+  for (const fs::path& p : {beside, fs::path(section)}) {
+    if (!fs::exists(p, ec)) continue;
+    any = true;
+    same = same || fs::equivalent(p, fs::path(env_id), ec);
+  }
+  if (!any)
+    *problem = "names no scenario file (looked for " + beside.string() +
+               (beside == fs::path(section) ? std::string() : " and " + section + " from the working directory") + ")";
+  return same;
+}
+
 void apply_yaml_config(const ConfigSchema& schema, const std::string& text, const std::string& filename,
                        const std::string& env_id, const std::vector<std::string>& valid_sections,
                        ConfigErrors& errors, std::set<std::string>* explicitly_set) {
@@ -192,7 +213,13 @@ void apply_yaml_config(const ConfigSchema& schema, const std::string& text, cons
       continue;
     }
     if (name == "defaults") defaults = it->second;
-    else if (name == env_id) own = it->second;
+    else if (name == env_id && !is_path) own = it->second;
+    else if (is_path) {
+      std::string problem;
+      if (path_section_applies(name, filename, env_id, &problem)) own = it->second;
+      else if (!problem.empty()) errors.messages.push_back(located(filename, line_of(m), col_of(m), name, problem));
+      else apply_section(schema, it->second, name, filename, false, errors, nullptr);  // check only
+    }
     else apply_section(schema, it->second, name, filename, false, errors, nullptr);  // check only
   }
   if (defaults.IsDefined()) apply_section(schema, defaults, "defaults", filename, true, errors, explicitly_set);
