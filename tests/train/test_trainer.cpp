@@ -229,6 +229,20 @@ TEST(Trainer, ResumeEqualsUninterrupted) {
   fs::remove_all(b);
 }
 
+// True if tests/golden/hashes.txt holds lines of this CPU ("<flavour>/<arch> ..."): its tuning was measured to
+// give other floats than the flavour's generic lines, which the old-build fixture below was written with.
+static bool cpu_has_own_golden_lines(const std::string& arch) {
+  if (arch.empty()) return false;
+  std::ifstream in(std::string(USC_SOURCE_DIR) + "/tests/golden/hashes.txt");
+  std::string flavour;
+  while (in >> flavour) {
+    const std::string tail = "/" + arch;
+    if (flavour.size() > tail.size() && flavour.compare(flavour.size() - tail.size(), tail.size(), tail) == 0) return true;
+    std::getline(in, flavour);  // rest of the line
+  }
+  return false;
+}
+
 // A run folder written by the build before the trainer state became a struct (tests/train/data/README.md),
 // killed after its step-60 checkpoint (mid-episode), resumed to 150: the parameters and the log rows
 // of the old build's uninterrupted run.
@@ -240,9 +254,10 @@ TEST(Trainer, OldBuildCheckpointResumesExactly) {
   GTEST_SKIP() << "the fixture's floats come from a gcc AVX-512 Release build";
 #endif
 #if defined(USC_NATIVE_ARCH)
-  // Nor does every AVX-512 CPU: on a rocketlake-tuned build (GCC's -march=native name for this Xeon) the
-  // second episode's return differs in the 8th digit (0.03118035461 vs the fixture's 0.03118034644).
-  if (std::string(USC_NATIVE_ARCH) == "rocketlake") GTEST_SKIP() << "the fixture's floats come from another CPU's tuning";
+  // Nor does every AVX-512 CPU: on rocketlake- and icelake-server-tuned builds (GCC's -march=native names) the
+  // second episode's return differs in the 8th digit (0.03118035461 vs the fixture's 0.03118034644). A CPU whose
+  // float code differs from the generic avx512 flavour has golden lines of its own (tests/golden/hashes.txt).
+  if (cpu_has_own_golden_lines(USC_NATIVE_ARCH)) GTEST_SKIP() << "the fixture's floats come from another CPU's tuning";
 #endif
   const std::string dir = fresh_dir("old_build");
   const std::string data = std::string(USC_SOURCE_DIR) + "/tests/train/data";
