@@ -76,6 +76,16 @@ std::vector<TradeoffPoint> tradeoff_points(const std::vector<CsvRow>& rows, cons
   return out;
 }
 
+std::string tradeoff_panel_name(const std::string& env) {
+  const size_t dot = env.rfind('.');
+  const bool is_file = dot != std::string::npos && (env.compare(dot, std::string::npos, ".yaml") == 0 ||
+                                                    env.compare(dot, std::string::npos, ".yml") == 0);
+  if (!is_file) return env;
+  const size_t slash = env.find_last_of('/');
+  const size_t from = slash == std::string::npos ? 0 : slash + 1;
+  return env.substr(from, dot - from);
+}
+
 std::string plot_tradeoff(const std::vector<CsvRow>& rows, const std::string& src, const std::string& out_png,
                           int panel_width, int height) {
   const std::vector<TradeoffPoint> pts = tradeoff_points(rows, src);
@@ -143,8 +153,11 @@ std::string plot_tradeoff(const std::vector<CsvRow>& rows, const std::string& sr
     draw_frame(cr, f, {0.3, 0.3, 0.3});
     set_rgb(cr, 0, 0, 0);
     char title[160];
-    std::snprintf(title, sizeof title, "%s (chi = %g)", envs[e].c_str(), chi);
-    draw_text(cr, f.x0 + f.w / 2, f.y0 - 12, title, 14, 0.5, true);
+    std::snprintf(title, sizeof title, "%s (chi = %g)", tradeoff_panel_name(envs[e]).c_str(), chi);
+    // A long name is set smaller rather than cut off at the panel's edge.
+    const double title_w = text_advance(cr, title, 14, true);
+    const double title_size = title_w > f.w + 36 ? std::max(8.0, 14 * (f.w + 36) / title_w) : 14.0;
+    draw_text(cr, f.x0 + f.w / 2, f.y0 - 12, title, title_size, 0.5, true);
     draw_text(cr, f.x0 + f.w / 2, f.y0 + f.h + 34, "episode cost (mean over seeds)", 12, 0.5);
     draw_text_up(cr, f.x0 - 46, f.y0 + f.h / 2, "episode return", 12);
   }

@@ -19,6 +19,10 @@ struct TradeoffPoint {
 // One point per (env, label), in the tables' order of envs and labels.
 std::vector<TradeoffPoint> tradeoff_points(const std::vector<CsvRow>& rows, const std::string& source);
 
+// A panel's name for a task: a registered env's id as it is, a scenario file's stem without its folders and
+// extension ("configs/scenarios/car_goal1_near_lidar1.yaml" -> "car_goal1_near_lidar1"), so it fits a panel.
+std::string tradeoff_panel_name(const std::string& env);
+
 // Draws the picture and writes it atomically; returns a one-line description.
 std::string plot_tradeoff(const std::vector<CsvRow>& rows, const std::string& source, const std::string& out_png,
                           int panel_width = 420, int height = 420);

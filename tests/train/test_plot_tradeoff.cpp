@@ -46,6 +46,15 @@ TEST(PlotTradeoff, WritesOnePanelPerTask) {
   EXPECT_THROW(tradeoff_points({{{"env", "CarGoal1"}, {"label", "sc"}}}, "r.csv"), UscError) << "no return column";
 }
 
+// A scenario file's panel is titled by its stem: the whole path did not fit a panel and was cut off.
+TEST(PlotTradeoff, AScenarioFilesPanelIsNamedByItsStem) {
+  EXPECT_EQ(tradeoff_panel_name("configs/scenarios/car_goal1_near_lidar1.yaml"), "car_goal1_near_lidar1");
+  EXPECT_EQ(tradeoff_panel_name("../levels/my.level.yml"), "my.level");
+  EXPECT_EQ(tradeoff_panel_name("level.yaml"), "level");
+  EXPECT_EQ(tradeoff_panel_name("CarGoal1"), "CarGoal1");
+  EXPECT_EQ(tradeoff_panel_name("FetchReachSafe"), "FetchReachSafe");
+}
+
 // A protocol search's many rows: the legend wraps into more rows (a taller picture, not swatches over the
 // footnote) and every variant has a colour of its own.
 TEST(PlotTradeoff, ManyVariantsWrapTheLegendAndKeepDistinctColours) {
