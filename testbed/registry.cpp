@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/error.h"
+#include "common/scenario_file_id.h"
 #include "scenarios/scenario_loader.h"
 #include "testbed/car/car_env.h"
 #if __has_include("testbed/mujoco/mujoco_envs.h")
@@ -12,14 +13,6 @@
 
 namespace usc {
 namespace {
-
-bool looks_like_path(const std::string& id) {
-  auto ends = [&](const char* suf) {
-    const std::string s(suf);
-    return id.size() >= s.size() && id.compare(id.size() - s.size(), s.size(), s) == 0;
-  };
-  return ends(".yaml") || ends(".yml") || id.find('/') != std::string::npos;
-}
 
 std::vector<std::string> mujoco_ids() {
 #ifdef USC_HAVE_MUJOCO_ENVS
@@ -33,7 +26,7 @@ std::vector<std::string> mujoco_ids() {
 
 bool is_car_env(const std::string& id) {
   const auto b = builtin_scenario_ids();
-  return looks_like_path(id) || std::find(b.begin(), b.end(), id) != b.end();
+  return is_scenario_file_id(id) || std::find(b.begin(), b.end(), id) != b.end();
 }
 
 std::unique_ptr<Env> make_env(const std::string& id) {
@@ -43,7 +36,7 @@ std::unique_ptr<Env> make_env(const std::string& id) {
 #ifdef USC_HAVE_MUJOCO_ENVS
   if (auto env = make_mujoco_env(id)) return env;
 #endif
-  if (looks_like_path(id)) return std::make_unique<CarEnv>(load_scenario_file(id), id);
+  if (is_scenario_file_id(id)) return std::make_unique<CarEnv>(load_scenario_file(id), id);
   std::string valid;
   for (const auto& b : builtins) valid += (valid.empty() ? "" : ", ") + b;
   for (const auto& m : mujoco_ids()) valid += ", " + m;

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 
 #include "common/error.h"
+#include "common/scenario_file_id.h"
 #include "metrics/canvas.h"
 #include "train/agent_colours.h"
 
@@ -77,13 +79,7 @@ std::vector<TradeoffPoint> tradeoff_points(const std::vector<CsvRow>& rows, cons
 }
 
 std::string tradeoff_panel_name(const std::string& env) {
-  const size_t dot = env.rfind('.');
-  const bool is_file = dot != std::string::npos && (env.compare(dot, std::string::npos, ".yaml") == 0 ||
-                                                    env.compare(dot, std::string::npos, ".yml") == 0);
-  if (!is_file) return env;
-  const size_t slash = env.find_last_of('/');
-  const size_t from = slash == std::string::npos ? 0 : slash + 1;
-  return env.substr(from, dot - from);
+  return is_scenario_file_id(env) ? std::filesystem::path(env).stem().string() : env;
 }
 
 std::string plot_tradeoff(const std::vector<CsvRow>& rows, const std::string& src, const std::string& out_png,

@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/scenario_file_id.h"
 #include "common/text.h"
 #include "scenarios/yaml_reader.h"
 
@@ -25,10 +26,6 @@ std::string resolve_path(const std::string& p, const std::string& grid_file) {
   if (p.empty() || std::filesystem::path(p).is_absolute()) return p;
   const auto dir = std::filesystem::path(grid_file).parent_path();
   return (dir / p).lexically_normal().string();
-}
-
-bool looks_like_file(const std::string& id) {
-  return id.find('/') != std::string::npos || id.size() > 5 && id.compare(id.size() - 5, 5, ".yaml") == 0;
 }
 
 // `set:` blocks become "key=value" assignments; the value keeps its YAML spelling ([64, 64], 1e-3).
@@ -73,7 +70,7 @@ GridSpec parse_root(const Value& root, const std::string& file) {
   g.file = file;
   g.name = m.has("name") ? m.get("name").string(100) : std::filesystem::path(file).stem().string();
   for (const std::string& e : string_list(m.require("envs"), 4096))
-    g.envs.push_back(looks_like_file(e) ? resolve_path(e, file) : e);
+    g.envs.push_back(is_scenario_file_id(e) ? resolve_path(e, file) : e);
   if (m.has("agents")) {
     const Value av = m.get("agents");
     for (const Value& item : av.items(0, 16)) {

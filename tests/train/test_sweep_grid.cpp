@@ -56,9 +56,11 @@ TEST(SweepGrid, ParsesEveryKey) {
 }
 
 TEST(SweepGrid, ScenarioPathsAreRelativeToTheGridFile) {
-  const GridSpec g = parse_grid("envs: [levels/a.yaml, CarGoal1]\nagents: [sc]\nseeds: [0]\nconfig: c.yaml\n", "exp/g.yaml");
+  const GridSpec g =
+      parse_grid("envs: [levels/a.yaml, CarGoal1, b.yml]\nagents: [sc]\nseeds: [0]\nconfig: c.yaml\n", "exp/g.yaml");
   EXPECT_EQ(g.envs[0], "exp/levels/a.yaml");
   EXPECT_EQ(g.envs[1], "CarGoal1");
+  EXPECT_EQ(g.envs[2], "exp/b.yml");  // .yml is a scenario file here too, as for `--env`
   EXPECT_EQ(g.config_file, "exp/c.yaml");
   EXPECT_EQ(g.name, "g");  // the file's stem when no name is given
 }

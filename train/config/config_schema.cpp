@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "common/scalars.h"
+#include "common/scenario_file_id.h"
 #include "common/text.h"
 
 namespace usc {
@@ -204,23 +205,18 @@ void apply_yaml_config(const ConfigSchema& schema, const std::string& text, cons
       errors.messages.push_back(located(filename, line_of(m), col_of(m), name, "duplicate section"));
       continue;
     }
-    const bool is_path = name.find('/') != std::string::npos ||
-                         (name.size() > 5 && (name.compare(name.size() - 5, 5, ".yaml") == 0 ||
-                                              name.compare(name.size() - 4, 4, ".yml") == 0));
+    const bool is_path = is_scenario_file_id(name);
     if (std::find(valid.begin(), valid.end(), name) == valid.end() && !is_path) {
       errors.messages.push_back(located(filename, line_of(m), col_of(m), name,
                                         "unknown section: not `defaults` nor an env id (valid: " + join(valid) + ")"));
       continue;
     }
+    std::string problem;
     if (name == "defaults") defaults = it->second;
     else if (name == env_id && !is_path) own = it->second;
-    else if (is_path) {
-      std::string problem;
-      if (path_section_applies(name, filename, env_id, &problem)) own = it->second;
-      else if (!problem.empty()) errors.messages.push_back(located(filename, line_of(m), col_of(m), name, problem));
-      else apply_section(schema, it->second, name, filename, false, errors, nullptr);  // check only
-    }
-    else apply_section(schema, it->second, name, filename, false, errors, nullptr);  // check only
+    else if (is_path && path_section_applies(name, filename, env_id, &problem)) own = it->second;
+    else if (!problem.empty()) errors.messages.push_back(located(filename, line_of(m), col_of(m), name, problem));
+    else apply_section(schema, it->second, name, filename, false, errors, nullptr);  // another env's: check only
   }
   if (defaults.IsDefined()) apply_section(schema, defaults, "defaults", filename, true, errors, explicitly_set);
   if (own.IsDefined()) apply_section(schema, own, env_id, filename, true, errors, explicitly_set);
