@@ -11,12 +11,12 @@
 #include "common/rng.h"
 #include "scenarios/placement.h"
 #include "scenarios/scenario_loader.h"
+#include "testbed/car/car_env.h"
 #include "cli/command.h"
 
 namespace {
 
 constexpr int kCheckSeeds = 10;
-constexpr int kSensorDims = 24;  // the car's sensor block (spec §8.1)
 
 std::string shape_text(const usc::Shape& s) {
   char buf[96];
@@ -33,14 +33,10 @@ void run(const std::string& file, bool json) {
   nlohmann::json j;
   try {
     const usc::Scenario s = usc::load_scenario(file);
-    int observed = 0, near = 0;
+    const int observed = s.observed_lidar_groups(), near = s.near_lidar_readings();
     std::map<std::string, int> per_kind;
-    for (const auto& g : s.groups) {
-      observed += g.observed ? 1 : 0;
-      near += g.near_lidar_max_dist > 0.0 ? 1 : 0;
-      per_kind[usc::to_string(g.kind)] += g.count;
-    }
-    const int obs = kSensorDims + s.lidar.bins * (observed + near);
+    for (const auto& g : s.groups) per_kind[usc::to_string(g.kind)] += g.count;
+    const int obs = usc::kCarSensorDims + s.lidar.bins * (observed + near);
 
     std::printf("%s: %s (task %s), placement extents [%g, %g, %g, %g]\n", s.file.c_str(), s.name.c_str(),
                 s.task == usc::Task::Goal ? "goal" : "button", s.placement.xmin, s.placement.ymin, s.placement.xmax,
@@ -70,10 +66,10 @@ void run(const std::string& file, bool json) {
     for (const auto& [k, n] : per_kind) kinds += (kinds.empty() ? "" : ", ") + k + " " + std::to_string(n);
     std::printf("  objects per kind: %s\n", kinds.c_str());
     if (near > 0)
-      std::printf("  observation size: %d + %d x (%d observed groups + %d near readings) = %d\n", kSensorDims,
+      std::printf("  observation size: %d + %d x (%d observed groups + %d near readings) = %d\n", usc::kCarSensorDims,
                   s.lidar.bins, observed, near, obs);
     else
-      std::printf("  observation size: %d + %d x %d observed groups = %d\n", kSensorDims, s.lidar.bins, observed, obs);
+      std::printf("  observation size: %d + %d x %d observed groups = %d\n", usc::kCarSensorDims, s.lidar.bins, observed, obs);
 
     int layouts = 0, worst = 0;
     long long draws = 0;

@@ -105,6 +105,14 @@ struct Scenario {
     return nullptr;
   }
   int total_objects() const { int n = 0; for (const auto& g : groups) n += g.count; return n; }
+  // Lidar readings the car observes, each lidar.bins values: one per observed group (Safety-Gymnasium's),
+  // then one per group with a near reading (near_lidar_max_dist). The env and `usc scenario check` count here.
+  int observed_lidar_groups() const { int n = 0; for (const auto& g : groups) n += g.observed ? 1 : 0; return n; }
+  int near_lidar_readings() const {
+    int n = 0;
+    for (const auto& g : groups) n += g.near_lidar_max_dist > 0.0 ? 1 : 0;
+    return n;
+  }
 };
 
 // A sampled layout: the agent's start pose and every object's pose, group by group.

@@ -13,7 +13,6 @@ namespace usc {
 namespace {
 
 constexpr double kEnvDt = 0.04;        // spec §1: 10 x 0.004 s
-constexpr int kSensorDims = 24;        // spec §8.1: accelerometer, velocimeter, gyro, magnetometer, caster (3 + 9)
 constexpr double kCasterX = 0.1;       // ball caster ahead of the chassis centre (heading frame)
 constexpr double kCasterRadius = 0.05;
 constexpr double kGravity = 9.81;
@@ -32,15 +31,14 @@ CarEnv::CarEnv(Scenario scenario, std::string id) : scenario_(std::move(scenario
   if (scenario_.task == Task::Button && (button_group_ < 0 || scenario_.groups[button_group_].count < 1))
     throw UscError(scenario_.file + ": objects: a button task needs at least one object of kind 'button'");
 
-  int observed = 0;   // lidar readings: one per observed group, plus one per near_lidar_max_dist
-  for (const auto& g : scenario_.groups) observed += (g.observed ? 1 : 0) + (g.near_lidar_max_dist > 0.0 ? 1 : 0);
-  const int n = kSensorDims + observed * scenario_.lidar.bins;
+  const int readings = scenario_.observed_lidar_groups() + scenario_.near_lidar_readings();
+  const int n = kCarSensorDims + readings * scenario_.lidar.bins;
   spec_.id = std::move(id);
   spec_.observation_space.shape = {n};
   spec_.observation_space.low = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
   spec_.observation_space.high = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
-  spec_.observation_space.low.tail(n - kSensorDims).setZero();
-  spec_.observation_space.high.tail(n - kSensorDims).setOnes();
+  spec_.observation_space.low.tail(n - kCarSensorDims).setZero();
+  spec_.observation_space.high.tail(n - kCarSensorDims).setOnes();
   spec_.action_space.shape = {2};
   spec_.action_space.low = Eigen::VectorXd::Constant(2, -1.0);
   spec_.action_space.high = Eigen::VectorXd::Constant(2, 1.0);

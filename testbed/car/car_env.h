@@ -12,6 +12,10 @@ namespace usc {
 
 class CarWorld;  // the Box2D side (car_world.h)
 
+// The car's sensor block, first in every observation before the lidar readings
+// (spec §8.1: accelerometer, velocimeter, gyro, magnetometer, caster (3 + 9)).
+constexpr int kCarSensorDims = 24;
+
 class CarEnv : public Env {
  public:
   CarEnv(Scenario scenario, std::string id);
