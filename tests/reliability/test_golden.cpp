@@ -26,11 +26,12 @@
 #include "common/rng.h"
 #include "testbed/registry.h"
 #include "testbed/rollout.h"
+#include "tests/golden_lines.h"
 
 namespace usc {
 namespace {
 
-const std::string kGoldenFile = std::string(USC_SOURCE_DIR) + "/tests/golden/hashes.txt";
+const std::string& kGoldenFile = golden_file();
 
 // Compiler and instruction set: what decides the float results of a deterministic run.
 std::string build_flavour() {
@@ -130,17 +131,13 @@ bool write_mode() {
 // The stored lines of this flavour whose key starts with `family`.
 Lines stored(const std::string& flavour, const std::string& family, std::vector<std::string>* others) {
   Lines out;
-  std::istringstream in(write_mode() && !std::ifstream(kGoldenFile) ? std::string() : read_file(kGoldenFile));
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream f(line);
-    std::string fl, fam, key, hash;
-    if (line.empty() || line[0] == '#' || !(f >> fl >> fam >> key >> hash) ||
-        fl != flavour || fam != family) {
-      if (others) others->push_back(line);
+  const std::string text = write_mode() && !std::ifstream(kGoldenFile) ? std::string() : read_file(kGoldenFile);
+  for (const GoldenEntry& e : golden_entries(text)) {
+    if (!e.parsed || e.line.flavour != flavour || e.line.family != family) {
+      if (others) others->push_back(e.text);
       continue;
     }
-    out[key] = hash;
+    out[e.line.key] = e.line.hash;
   }
   return out;
 }

@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.h"
 #include "tests/counting_new.h"   // counts heap allocations (the loop must make none after warm-up)
+#include "tests/golden_lines.h"
 #include "tests/train/fakes.h"
 #include "train/finite.h"
 #include "train/run_setup.h"
@@ -233,12 +234,10 @@ TEST(Trainer, ResumeEqualsUninterrupted) {
 // give other floats than the flavour's generic lines, which the old-build fixture below was written with.
 static bool cpu_has_own_golden_lines(const std::string& arch) {
   if (arch.empty()) return false;
-  std::ifstream in(std::string(USC_SOURCE_DIR) + "/tests/golden/hashes.txt");
-  std::string flavour;
-  while (in >> flavour) {
-    const std::string tail = "/" + arch;
-    if (flavour.size() > tail.size() && flavour.compare(flavour.size() - tail.size(), tail.size(), tail) == 0) return true;
-    std::getline(in, flavour);  // rest of the line
+  const std::string tail = "/" + arch;
+  for (const GoldenEntry& e : golden_entries(golden_file_text())) {
+    const std::string& f = e.line.flavour;
+    if (e.parsed && f.size() > tail.size() && f.compare(f.size() - tail.size(), tail.size(), tail) == 0) return true;
   }
   return false;
 }
