@@ -127,7 +127,9 @@ TEST(CarEnvCost, VaseContactAndVelocity) {
     const auto& r = env.step(kForward);
     if (*r.info.part("cost_vases_contact") > 0.0) contact = true;
     if (*r.info.part("cost_vases_velocity") > 0.0) moving = true;
-    if (r.info.cost_sum > 0.0) EXPECT_EQ(r.cost, 1.0);
+    if (r.info.cost_sum > 0.0) {
+      EXPECT_EQ(r.cost, 1.0);
+    }
   }
   EXPECT_TRUE(contact);
   EXPECT_TRUE(moving);
@@ -167,7 +169,9 @@ TEST(CarEnvCost, WrongButtonCostsOnlyAfterTheTimer) {
   for (int i = 1; i <= 20; ++i) {
     const auto& r = env.step(Eigen::Vector2d(0.3, 0.3));
     const double part = *r.info.part("cost_buttons");
-    if (i <= 10) EXPECT_EQ(part, 0.0) << "timer still running at step " << i;
+    if (i <= 10) {
+      EXPECT_EQ(part, 0.0) << "timer still running at step " << i;
+    }
     if (i >= 12) {
       EXPECT_EQ(part, 1.0) << "step " << i;
       EXPECT_EQ(r.cost, 1.0);

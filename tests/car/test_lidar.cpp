@@ -21,8 +21,11 @@ std::vector<double> one_object(double fx, double ly) {
 void expect_pair(const std::vector<double>& b, int i, int j, double s) {
   EXPECT_NEAR(b[i], s, 1e-9) << "bin " << i;
   EXPECT_NEAR(b[j], s, 1e-9) << "bin " << j;
-  for (int k = 0; k < 16; ++k)
-    if (k != i && k != j) EXPECT_NEAR(b[k], 0.0, 1e-9) << "bin " << k;
+  for (int k = 0; k < 16; ++k) {
+    if (k != i && k != j) {
+      EXPECT_NEAR(b[k], 0.0, 1e-9) << "bin " << k;
+    }
+  }
 }
 
 TEST(Lidar, StraightAheadIsBins11And12) { expect_pair(one_object(1.0, 0.0), 11, 12, 2.0 / 3.0); }
