@@ -1,7 +1,7 @@
 # Issue 17's protocol search, twenty-fifth stage (docs/results.md, "Table 1 protocol"): SC's trade-off at a fixed
 # lambda on CarGoal2 with stage 23's near sensor (configs/scenarios/car_goal2_near_lidar1.yaml). On this level every
 # adaptive row so far holds chi by giving up the goals (stage 23: gamma_C 0.99 + floor 1.32 / 60.7, gamma_C 0.9
-# 0.22 / 66.5 against DDPG's 6.89 / 128.2; stage 24 with gamma_C 0.95 the same way), with lambda ending at
+# 0.22 / 66.5 against DDPG's 6.89 / 128.2; stage 24 with gamma_C 0.95 the same way on 4 of 5 seeds), lambda ending at
 # 0.015-0.13. The question is whether the acceptance's corner exists for SC here at all: does any constant lambda
 # below where the Lagrange ends give a cost <= 64.1 with a return >= 3.45 (half of stage 23's DDPG)?
 # Fixed before running:
