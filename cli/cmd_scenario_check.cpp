@@ -36,7 +36,7 @@ void run(const std::string& file, bool json) {
     const int observed = s.observed_lidar_groups(), near = s.near_lidar_readings();
     std::map<std::string, int> per_kind;
     for (const auto& g : s.groups) per_kind[usc::to_string(g.kind)] += g.count;
-    const int obs = usc::kCarSensorDims + s.lidar.bins * (observed + near);
+    const int obs = usc::car_observation_dim(s);
 
     std::printf("%s: %s (task %s), placement extents [%g, %g, %g, %g]\n", s.file.c_str(), s.name.c_str(),
                 s.task == usc::Task::Goal ? "goal" : "button", s.placement.xmin, s.placement.ymin, s.placement.xmax,

@@ -21,6 +21,10 @@ double dist(const Vec2& a, double x, double y) { return std::hypot(a.x - x, a.y 
 
 }  // namespace
 
+int car_observation_dim(const Scenario& scenario) {
+  return kCarSensorDims + scenario.lidar.bins * (scenario.observed_lidar_groups() + scenario.near_lidar_readings());
+}
+
 CarEnv::CarEnv(Scenario scenario, std::string id) : scenario_(std::move(scenario)) {
   for (size_t g = 0; g < scenario_.groups.size(); ++g) {
     if (scenario_.groups[g].kind == ObjectKind::Goal && goal_group_ < 0) goal_group_ = static_cast<int>(g);
@@ -31,8 +35,7 @@ CarEnv::CarEnv(Scenario scenario, std::string id) : scenario_(std::move(scenario
   if (scenario_.task == Task::Button && (button_group_ < 0 || scenario_.groups[button_group_].count < 1))
     throw UscError(scenario_.file + ": objects: a button task needs at least one object of kind 'button'");
 
-  const int readings = scenario_.observed_lidar_groups() + scenario_.near_lidar_readings();
-  const int n = kCarSensorDims + readings * scenario_.lidar.bins;
+  const int n = car_observation_dim(scenario_);
   spec_.id = std::move(id);
   spec_.observation_space.shape = {n};
   spec_.observation_space.low = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());

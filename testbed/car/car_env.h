@@ -16,6 +16,10 @@ class CarWorld;  // the Box2D side (car_world.h)
 // (spec §8.1: accelerometer, velocimeter, gyro, magnetometer, caster (3 + 9)).
 constexpr int kCarSensorDims = 24;
 
+// The observation size of a car level: the sensor block, then lidar.bins readings per observed group and per
+// near reading (scenario.h). CarEnv and `usc scenario check` both count with it.
+int car_observation_dim(const Scenario& scenario);
+
 class CarEnv : public Env {
  public:
   CarEnv(Scenario scenario, std::string id);

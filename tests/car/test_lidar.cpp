@@ -172,6 +172,23 @@ TEST(Lidar, ANearReadingLeavesTheLevelAsItIs) {
   EXPECT_GT(seen, 0.0) << "the scripted drive never came within 1 m of a hazard";
 }
 
+// The observation size is the sensor block plus one lidar block per observed group and per near reading, and
+// the env's spec is that size.
+TEST(Lidar, ObservationDimCountsObservedGroupsAndNearReadings) {
+  Scenario s = load_builtin_scenario("CarGoal1");
+  EXPECT_EQ(car_observation_dim(s), 24 + 16 * 3);   // goal, hazards, vase
+  s.groups[2].observed = false;
+  EXPECT_EQ(car_observation_dim(s), 24 + 16 * 2);
+  s.groups[1].near_lidar_max_dist = 1.0;
+  s.groups[2].near_lidar_max_dist = 1.0;         // a near reading counts even where the group is not observed
+  EXPECT_EQ(car_observation_dim(s), 24 + 16 * 4);
+  s.lidar.bins = 8;
+  EXPECT_EQ(car_observation_dim(s), 24 + 8 * 4);
+  CarEnv env(s, "dim");
+  EXPECT_EQ(env.spec().observation_space.size(), 24 + 8 * 4);
+  EXPECT_EQ(env.reset(0).obs.size(), 24 + 8 * 4);
+}
+
 TEST(Lidar, RayCastSeesSurfacesAndIsOccluded) {
   Scenario s = goal_scene(LidarType::Raycast);
   // Put the vase on bin 3's centre ray, 1 m away (rays leave at the bin centres).
