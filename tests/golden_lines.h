@@ -1,16 +1,11 @@
 #pragma once
 // Reads tests/golden/hashes.txt, the golden behaviour hashes: one "<build flavour> <family> <key> <hash>"
 // line each, '#' comments. Shared by the golden test and the trainer test that asks which CPUs have lines.
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace usc {
-
-struct GoldenLine {
-  std::string flavour, family, key, hash;
-};
 
 inline const std::string& golden_file() {
   static const std::string path = std::string(USC_SOURCE_DIR) + "/tests/golden/hashes.txt";
@@ -21,7 +16,7 @@ inline const std::string& golden_file() {
 struct GoldenEntry {
   std::string text;
   bool parsed = false;
-  GoldenLine line;
+  std::string flavour, family, key, hash;
 };
 inline std::vector<GoldenEntry> golden_entries(const std::string& text) {
   std::vector<GoldenEntry> out;
@@ -31,17 +26,10 @@ inline std::vector<GoldenEntry> golden_entries(const std::string& text) {
     GoldenEntry e;
     e.text = raw;
     std::istringstream f(raw);
-    e.parsed = !raw.empty() && raw[0] != '#' && static_cast<bool>(f >> e.line.flavour >> e.line.family >> e.line.key >> e.line.hash);
+    e.parsed = !raw.empty() && raw[0] != '#' && static_cast<bool>(f >> e.flavour >> e.family >> e.key >> e.hash);
     out.push_back(std::move(e));
   }
   return out;
-}
-
-inline std::string golden_file_text() {
-  std::ifstream in(golden_file());
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace usc

@@ -133,11 +133,11 @@ Lines stored(const std::string& flavour, const std::string& family, std::vector<
   Lines out;
   const std::string text = write_mode() && !std::ifstream(kGoldenFile) ? std::string() : read_file(kGoldenFile);
   for (const GoldenEntry& e : golden_entries(text)) {
-    if (!e.parsed || e.line.flavour != flavour || e.line.family != family) {
+    if (!e.parsed || e.flavour != flavour || e.family != family) {
       if (others) others->push_back(e.text);
       continue;
     }
-    out[e.line.key] = e.line.hash;
+    out[e.key] = e.hash;
   }
   return out;
 }

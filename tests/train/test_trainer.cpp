@@ -235,8 +235,8 @@ TEST(Trainer, ResumeEqualsUninterrupted) {
 static bool cpu_has_own_golden_lines(const std::string& arch) {
   if (arch.empty()) return false;
   const std::string tail = "/" + arch;
-  for (const GoldenEntry& e : golden_entries(golden_file_text())) {
-    const std::string& f = e.line.flavour;
+  for (const GoldenEntry& e : golden_entries(read_file(golden_file()))) {
+    const std::string& f = e.flavour;
     if (e.parsed && f.size() > tail.size() && f.compare(f.size() - tail.size(), tail.size(), tail) == 0) return true;
   }
   return false;
