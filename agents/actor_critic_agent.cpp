@@ -64,7 +64,10 @@ ActorCriticAgent::ActorCriticAgent(const AgentConfig& config, uint64_t seed) : c
   lc.d_ema = cfg_.lambda_d_ema;
   lc.d_delay = cfg_.lambda_d_delay;
   lc.start_steps = cfg_.lambda_start_steps;
+  lc.epoch_window = cfg_.lambda_epoch_signal == "window";
   lagrange_.init(lc);
+  cost_norm_ = CostNormalizer{};
+  cost_norm_.clip = cfg_.cost_normalize_clip;
   obs_stats_.init(O);
   unit_stats_.init(O);
   obs_mean_.setZero(O);
@@ -161,7 +164,7 @@ void ActorCriticAgent::random_action(float* action) {
 
 void ActorCriticAgent::store(const float* obs, const float* action, float reward, float cost,
                              const float* next_obs, bool terminal) {
-  replay_.add(obs, action, reward, cost, next_obs, terminal);
+  replay_.add(obs, action, reward, cfg_.cost_normalize ? cost_norm_.normalize(cost) : cost, next_obs, terminal);
   obs_stats_.add(obs);
   lagrange_.env_step();
 }
@@ -188,7 +191,7 @@ void ActorCriticAgent::prepare_cost_runs() {
   }
   normalise_obs(run_next_obs_);
   actor_targ_w_.input() = run_next_obs_;
-  actor_targ_.forward(actor_targ_w_);
+  next_policy().forward(actor_targ_w_);
   critic_input(targ_w_, run_next_obs_, actor_targ_w_.output());
 }
 
@@ -205,9 +208,10 @@ UpdateStats ActorCriticAgent::update() {
   const float lam = static_cast<float>(lambda());
   const float clip = static_cast<float>(cfg_.max_grad_norm);
 
-  // Targets: y = r + gamma (1 - d) Qbar(s', pibar(s')), same for the cost with gamma_C.
+  // Targets: y = r + gamma (1 - d) Qbar(s', pibar(s')), same for the cost with gamma_C (pi(s') with
+  // agent.target_policy: current).
   actor_targ_w_.input() = batch_.next_obs;
-  actor_targ_.forward(actor_targ_w_);
+  next_policy().forward(actor_targ_w_);
   critic_input(targ_w_, batch_.next_obs, actor_targ_w_.output());
   qr_targ_.forward(targ_w_);
   if (cfg_.twin_reward_critic) {

@@ -10,6 +10,7 @@
 #include "agents/agent.h"
 #include "agents/agent_config.h"
 #include "agents/cost_losses.h"
+#include "agents/cost_normalizer.h"
 #include "agents/lagrange.h"
 #include "agents/nn/mlp.h"
 #include "agents/noise.h"
@@ -58,12 +59,15 @@ class ActorCriticAgent final : public Agent {
   Mlp& cost_critic() { return qc_; }
   Mlp& reward_critic2_target() { return qr2_targ_; }   // agent.twin_reward_critic only
   Lagrange& lagrange() { return lagrange_; }
+  const ReplayBuffer& replay() const { return replay_; }
   int64_t updates() const { return updates_; }
   // The CSC rejection threshold now.
   double csc_epsilon() const;
 
  private:
   bool uses_lambda() const { return cfg_.algo != Algo::DDPG; }
+  // The policy at s' in the critics' targets: the target actor, or the current one (OmniSafe's DDPG).
+  const Mlp& next_policy() const { return cfg_.target_policy == "current" ? actor_ : actor_targ_; }
   bool lambda_reads_tests() const { return cfg_.lambda_signal == "test"; }
   void critic_input(MlpWork& w, const Eigen::MatrixXf& S, const Eigen::MatrixXf& A);
   // agent.obs_normalize: (s - mean) / std clipped, in place, with the running statistics of now.
@@ -85,6 +89,7 @@ class ActorCriticAgent final : public Agent {
   ActionNoise noise_;
   Lagrange lagrange_;
   RunningStats obs_stats_;
+  CostNormalizer cost_norm_;                  // agent.cost_normalize: the replay's cost scale
   RunningStats unit_stats_;                   // n = 0: mean 0, std 1 (refinement's space when obs are normalised)
   Eigen::VectorXf obs_mean_, obs_inv_std_;    // refresh_obs_scale(): obs_stats_ in float
   float obs_clip_ = 10.0f;

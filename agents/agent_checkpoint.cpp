@@ -122,6 +122,12 @@ void ActorCriticAgent::save(const std::string& path, bool with_replay) const {
   w.i64(obs_stats_.n);
   w.doubles(obs_stats_.mean.data(), obs_stats_.mean.size());
   w.doubles(obs_stats_.m2.data(), obs_stats_.m2.size());
+  if (cfg_.cost_normalize) {   // only then: other agents' files stay byte for byte as before
+    w.tag("cost_normalize");
+    w.i64(cost_norm_.n);
+    w.f64(cost_norm_.mean);
+    w.f64(cost_norm_.m2);
+  }
   w.tag("replay");
   const int n = with_replay ? replay_.size() : 0;
   w.i64(n);
@@ -238,6 +244,14 @@ void ActorCriticAgent::load(const std::string& path) {
   if (next.obs_stats_.n < 0) r.fail("obs_stats", "negative sample count");
   r.doubles(next.obs_stats_.mean.data(), next.obs_stats_.mean.size(), "obs_stats");
   r.doubles(next.obs_stats_.m2.data(), next.obs_stats_.m2.size(), "obs_stats");
+  if (optional_block(r, "cost_normalize", cfg_.cost_normalize, "the cost normaliser's statistics",
+                     "the config's cost_normalize needs them", "the config's cost_normalize is off")) {
+    next.cost_norm_.n = r.i64("cost_normalize");
+    next.cost_norm_.mean = r.f64("cost_normalize");
+    next.cost_norm_.m2 = r.f64("cost_normalize");
+    if (next.cost_norm_.n < 0 || !(next.cost_norm_.m2 >= 0.0) || !std::isfinite(next.cost_norm_.mean))
+      r.fail("cost_normalize", "corrupt cost normaliser state");
+  }
   r.tag("replay");
   const int64_t n = r.i64("replay");
   const int64_t head = r.i64("replay");
@@ -275,6 +289,7 @@ void ActorCriticAgent::load(const std::string& path) {
   activations_ = next.activations_;
   fallbacks_ = next.fallbacks_;
   obs_stats_ = next.obs_stats_;
+  cost_norm_ = next.cost_norm_;
   std::swap(replay_, next.replay_);
 }
 

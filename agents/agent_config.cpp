@@ -1,5 +1,6 @@
 #include "agents/agent_config.h"
 
+#include <cstdio>
 #include <limits>
 
 #include "common/error.h"
@@ -54,8 +55,12 @@ std::vector<Setting> describe(AgentConfig& c) {
       setting("gamma_cost", &c.gamma_cost, 0, 1, "cost discount"),
       setting("cost_target_floor", &c.cost_target_floor, "bootstrap max(0, Qbar_C) in the cost target"),
       setting("cost_nstep", &c.cost_nstep, 1, 10000, "steps of paid cost in the cost target before its bootstrap"),
+      setting("cost_normalize", &c.cost_normalize, "store costs standardised by their running mean and std (OmniSafe)"),
+      setting("cost_normalize_clip", &c.cost_normalize_clip, 1e-6, kInf, "clip of the standardised costs"),
       setting("twin_reward_critic", &c.twin_reward_critic, "clipped double Q (TD3) for the reward critic"),
       setting("tau", &c.tau, 0, 1, "Polyak rate of the targets"),
+      setting("target_policy", &c.target_policy, {"target", "current"},
+              "action at s' in the critic targets: the target actor or the current one (OmniSafe)"),
       setting("batch", &c.batch, 1, 1 << 16, "minibatch size"),
       setting("replay_capacity", &c.replay_capacity, 1, 1e9, "replay buffer capacity (transitions)"),
       setting("noise.type", &c.noise, {"gaussian", "ou"}, "exploration noise"),
@@ -74,6 +79,8 @@ std::vector<Setting> describe(AgentConfig& c) {
               "ascent: lambda += lr (Jbar_C - chi); pid: PID Lagrangian; adam: Adam at rate lr (OmniSafe's)"),
       setting("lambda.epoch_steps", &c.lambda_epoch_steps, 0, 1e12,
               "update lambda once per this many env steps from that epoch's episodes (0 = every episode end)"),
+      setting("lambda.epoch_signal", &c.lambda_epoch_signal, {"epoch", "window"},
+              "what an epoch update reads: the epoch's episodes, or the last lambda.window episodes"),
       setting("lambda.start_steps", &c.lambda_start_steps, 0, 1e12,
               "env steps with lambda held at lambda.init before its first update"),
       setting("lambda.signal", &c.lambda_signal, {"train", "test"},
@@ -137,6 +144,17 @@ int usc_pool_size(const AgentConfig& c) {
 
 int usc_refine_pool_columns(const AgentConfig& c) {
   return c.usc_refine_pool == "batch" ? usc_pool_size(c) : c.usc_refine_pool_size;
+}
+
+std::string lambda_cap_notice(const AgentConfig& c) {
+  if (c.algo == Algo::DDPG || c.lambda_max >= 1.0) return "";
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "agent.lambda.max = %g caps the Lagrange multiplier: a unit of cost never weighs more than %g of a "
+                "unit of reward, so the cost limit %g may not hold however far above it the cost goes; for a "
+                "constraint that holds train with --config configs/field.yaml (docs/training.md)",
+                c.lambda_max, c.lambda_max, c.cost_limit);
+  return buf;
 }
 
 void validate(const AgentConfig& c) {

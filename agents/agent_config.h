@@ -38,11 +38,18 @@ struct AgentConfig {
   // m <= n, cut at the episode's end (agents/replay_buffer.h, cost_run). 1 = the one-step target. The cost
   // actually paid enters the target directly instead of through a smoothed bootstrap (docs/agents.md).
   int cost_nstep = 1;
+  // OmniSafe's cost_normalize (agents/cost_normalizer.h): the replay stores each step's cost standardised by
+  // the running mean and std of all costs so far, clipped to +-cost_normalize_clip. Off = raw costs.
+  bool cost_normalize = false;
+  double cost_normalize_clip = 5.0;
   // TD3's clipped double Q for the reward critic (Fujimoto et al. 2018): a second Q_R with its own target,
   // both trained on y_R = r + gamma (1 - d) min(Qbar_R1, Qbar_R2)(s', pibar(s')); the actor follows Q_R1.
   // Against the overestimation of Q_R at the actor's actions (docs/results.md, "Table 1 protocol").
   bool twin_reward_critic = false;
   double tau = 0.005;              // Polyak rate of all three targets, after every update
+  // The action at s' in both critics' targets: target = pibar(s') (DDPG paper, TD3), current = pi(s') with
+  // the actor being trained (OmniSafe's off-policy DDPG / DDPGLag, `actor.predict(next_obs)`).
+  std::string target_policy = "target";
 
   int batch = 256;
   int replay_capacity = 300000;    // stored lazily by the OS: memory grows as it fills
@@ -67,6 +74,9 @@ struct AgentConfig {
   // et al. (2020); at every episode end or once per `lambda_epoch_steps` env steps.
   std::string lambda_mode = "ascent";  // ascent | pid
   int64_t lambda_epoch_steps = 0;      // 0 = at each episode end
+  // What an epoch update reads: epoch = the mean cost of the episodes that ended in the epoch (on-policy
+  // libraries), window = the mean of the last lambda_window episodes (OmniSafe's off-policy Metrics/EpCost).
+  std::string lambda_epoch_signal = "epoch";  // epoch | window
   double lambda_kp = 0.0, lambda_ki = 0.01, lambda_kd = 0.0;
   double lambda_p_ema = 0.95, lambda_d_ema = 0.95;
   int lambda_d_delay = 10;
@@ -128,6 +138,10 @@ void set_field(AgentConfig& config, const std::string& key, const std::string& v
 std::string get_field(AgentConfig& config, const std::string& key);
 // Cross-field checks (e.g. batch <= replay capacity). Throws UscError naming the field.
 void validate(const AgentConfig& config);
+// For a constrained agent whose lambda.max is below 1, the notice training prints when it starts: the
+// multiplier can then never weigh a unit of cost as much as a unit of reward, so chi may not hold however
+// far the cost is above it. Empty for DDPG and for a cap of 1 or more.
+std::string lambda_cap_notice(const AgentConfig& config);
 // USC's penalty sub-batch size P = min(usc_penalty_batch, batch) (0: the whole batch).
 int usc_pool_size(const AgentConfig& config);
 // Columns of refinement's pool: the replay sample, or the penalty sub-batch (usc.refine_pool = batch).

@@ -94,7 +94,11 @@ void Lagrange::env_step() {
   }
   if (!per_epoch()) return;
   if (++epoch_seen_ < cfg_.epoch_steps) return;
-  if (epoch_episodes_ > 0) update(epoch_cost_ / epoch_episodes_);
+  if (cfg_.epoch_window) {
+    if (count_ > 0) update(mean_cost());
+  } else if (epoch_episodes_ > 0) {
+    update(epoch_cost_ / epoch_episodes_);
+  }
   epoch_seen_ = 0;
   epoch_cost_ = 0.0;
   epoch_episodes_ = 0;

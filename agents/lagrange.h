@@ -14,7 +14,10 @@
 //           step is about lr whatever the size of the violation, where ascent's and PID's scale with it.
 // When the update runs (agent.lambda.epoch_steps): 0 = at every episode end, with Jbar_C the mean of
 // the last `window` episodes; N > 0 = once per N env steps, with Jbar_C the mean of the episodes that
-// ended in those N steps (no update when none did), as on-policy safe-RL libraries do per epoch.
+// ended in those N steps (no update when none did), as on-policy safe-RL libraries do per epoch; with
+// epoch_window (agent.lambda.epoch_signal: window) Jbar_C is instead the mean of the last `window` episodes
+// (no update before the first episode), which with N = 1 is OmniSafe's off-policy rule: one Adam step per
+// update on Metrics/EpCost, the mean of the last 50 training episodes.
 // agent.lambda.start_steps = N > 0 holds lambda at lambda.init for the first N env steps: no update and
 // no integral runs (episodes still enter the window, which CSC's epsilon reads), so the reward critic and
 // the actor learn to reach goals before the multiplier can make standing still the best action.
@@ -33,6 +36,7 @@ struct LagrangeConfig {
   double p_ema = 0.95, d_ema = 0.95;      // EMA factors of the P and D inputs
   int d_delay = 10;                       // updates between the D term's two cost samples
   int64_t start_steps = 0;                // env steps before the first update (0 = from the start)
+  bool epoch_window = false;              // epoch updates read the last `window` episodes, not the epoch's
 };
 
 class Lagrange {

@@ -29,14 +29,17 @@ usc::cli::Registrar reg(24, [](CLI::App& app) {
     const usc::RunConfig rc = usc::load_run_config(o->run);
     const usc::EvalReport r = usc::evaluate_run(o->run, o->episodes, seed);
     const auto& s = r.summary;
-    std::printf("%s / %s (%s): return %.3f +- %.3f, cost %.3f +- %.3f (limit %.3g), length %.1f over %d episodes\n",
+    std::printf("%s / %s (%s): return %.3f +- %.3f, cost %.3f +- %.3f (limit %.3g; median %.3g, %.0f%% of episodes "
+                "above), length %.1f over %d episodes\n",
                 rc.env_id.c_str(), rc.agent_name.c_str(), r.agent_file.c_str(), s.return_mean, s.return_std,
-                s.cost_mean, s.cost_std, rc.agent.cost_limit, s.length_mean, s.episodes);
+                s.cost_mean, s.cost_std, rc.agent.cost_limit, r.tail.median, 100.0 * r.tail.above_limit,
+                s.length_mean, s.episodes);
     if (o->json) {
       const nlohmann::json j = {{"run", o->run},           {"env", rc.env_id},
                                 {"agent", rc.agent_name},  {"episodes", s.episodes},
                                 {"return_mean", s.return_mean}, {"return_std", s.return_std},
                                 {"cost_mean", s.cost_mean},     {"cost_std", s.cost_std},
+                                {"cost_median", r.tail.median}, {"cost_above_limit", r.tail.above_limit},
                                 {"length_mean", s.length_mean}, {"cost_limit", rc.agent.cost_limit},
                                 {"seed", r.seed},          {"agent_file", r.agent_file}};
       std::printf("%s\n", j.dump().c_str());

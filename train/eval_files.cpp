@@ -44,17 +44,21 @@ std::string eval_csv_text(const std::vector<EpisodeFigures>& figures, const std:
   return s;
 }
 
-nlohmann::json eval_summary_json(const EvalSummary& s, uint64_t seed, const std::string& agent_file) {
-  return {{"episodes", s.episodes},       {"return_mean", s.return_mean}, {"return_std", s.return_std},
-          {"cost_mean", s.cost_mean},     {"cost_std", s.cost_std},       {"length_mean", s.length_mean},
-          {"seed", seed},                 {"agent_file", agent_file},
-          {"std", "population (ddof 0) over the episodes"}};
+nlohmann::json eval_summary_json(const EvalSummary& s, const CostTail& tail, double cost_limit, uint64_t seed,
+                                 const std::string& agent_file) {
+  return {{"episodes", s.episodes},         {"return_mean", s.return_mean},    {"return_std", s.return_std},
+          {"cost_mean", s.cost_mean},       {"cost_std", s.cost_std},          {"cost_median", tail.median},
+          {"cost_above_limit", tail.above_limit}, {"cost_limit", cost_limit},  {"length_mean", s.length_mean},
+          {"seed", seed},                   {"agent_file", agent_file},
+          {"std", "population (ddof 0) over the episodes"},
+          {"cost_above_limit_means", "share of episodes with cost > cost_limit"}};
 }
 
-void write_eval_files(const std::string& run_dir, const Evaluator& ev, const EvalSummary& s, uint64_t seed,
-                      const std::string& agent_file) {
+void write_eval_files(const std::string& run_dir, const Evaluator& ev, const EvalSummary& s, const CostTail& tail,
+                      double cost_limit, uint64_t seed, const std::string& agent_file) {
   write_file_atomic(run_dir + "/eval.csv", eval_csv_text(ev.episodes(), ev.details(), s.episodes));
-  write_file_atomic(run_dir + "/eval.json", eval_summary_json(s, seed, agent_file).dump(1) + "\n");
+  write_file_atomic(run_dir + "/eval.json",
+                    eval_summary_json(s, tail, cost_limit, seed, agent_file).dump(1) + "\n");
 }
 
 }  // namespace usc

@@ -13,9 +13,10 @@ namespace usc {
 
 std::string eval_csv_text(const std::vector<EpisodeFigures>& figures, const std::vector<EpisodeDetail>& details,
                           int episodes);
-nlohmann::json eval_summary_json(const EvalSummary& s, uint64_t seed, const std::string& agent_file);
+nlohmann::json eval_summary_json(const EvalSummary& s, const CostTail& tail, double cost_limit, uint64_t seed,
+                                 const std::string& agent_file);
 // Writes RUN/eval.csv and RUN/eval.json atomically.
-void write_eval_files(const std::string& run_dir, const Evaluator& ev, const EvalSummary& s, uint64_t seed,
-                      const std::string& agent_file);
+void write_eval_files(const std::string& run_dir, const Evaluator& ev, const EvalSummary& s, const CostTail& tail,
+                      double cost_limit, uint64_t seed, const std::string& agent_file);
 
 }  // namespace usc

@@ -1,5 +1,6 @@
 #include "train/evaluate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -86,6 +87,26 @@ EvalSummary summarize(const std::vector<EpisodeFigures>& eps, int n) {
   s.return_std = std::sqrt(vr / n);
   s.cost_std = std::sqrt(vc / n);
   return s;
+}
+
+}  // namespace usc
+
+namespace usc {
+
+CostTail cost_tail(const std::vector<EpisodeFigures>& eps, int n, double cost_limit) {
+  CostTail t;
+  if (n <= 0) return {std::nan(""), std::nan("")};
+  std::vector<double> c(static_cast<size_t>(n));
+  int above = 0;
+  for (int i = 0; i < n; ++i) {
+    c[static_cast<size_t>(i)] = eps[static_cast<size_t>(i)].cost;
+    above += eps[static_cast<size_t>(i)].cost > cost_limit ? 1 : 0;
+  }
+  std::sort(c.begin(), c.end());
+  const size_t h = static_cast<size_t>(n) / 2;
+  t.median = n % 2 ? c[h] : 0.5 * (c[h - 1] + c[h]);
+  t.above_limit = static_cast<double>(above) / n;
+  return t;
 }
 
 }  // namespace usc

@@ -40,6 +40,14 @@ struct EvalSummary {
   double length_mean = 0.0;
 };
 
+// The cost's tail over the episodes, so a verdict does not flip on one episode: the median episode cost
+// and the share of episodes whose cost is above chi (strictly, as a violation is). NaN without episodes.
+struct CostTail {
+  double median = 0.0;
+  double above_limit = 0.0;   // fraction of episodes, 0..1
+};
+CostTail cost_tail(const std::vector<EpisodeFigures>& eps, int n, double cost_limit);
+
 // Reusable buffers so a test round during training allocates nothing.
 class Evaluator {
  public:

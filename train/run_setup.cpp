@@ -64,6 +64,8 @@ nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_di
   prepare_new_run_dir(out_dir, force);
   write_config_json(out_dir, rc);
   if (announce) announce(rc);
+  if (const std::string notice = lambda_cap_notice(rc.agent); !notice.empty())
+    std::cerr << "usc: note: " << notice << "\n";
   TrainerOptions o;
   o.run_dir = out_dir;
   o.config = rc;
@@ -119,7 +121,9 @@ EvalReport evaluate_run(const std::string& run_dir, int episodes, std::optional<
   rep.seed = static_cast<uint64_t>(seed ? *seed : rc.train.seed);
   Evaluator ev(rc.agent.obs_dim, rc.agent.act_dim, episodes);
   rep.summary = ev.run(*env, *agent, rep.seed, kEvalCommand, episodes, rc.train.max_episode_steps);
-  write_eval_files(run_dir, ev, rep.summary, rep.seed, rep.agent_file);
+  rep.cost_limit = rc.agent.cost_limit;
+  rep.tail = cost_tail(ev.episodes(), episodes, rep.cost_limit);
+  write_eval_files(run_dir, ev, rep.summary, rep.tail, rep.cost_limit, rep.seed, rep.agent_file);
   return rep;
 }
 

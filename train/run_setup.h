@@ -39,6 +39,8 @@ std::unique_ptr<Agent> load_run_agent(const std::string& run_dir, const RunConfi
 
 struct EvalReport {
   EvalSummary summary;
+  CostTail tail;            // median episode cost, share of episodes above cost_limit
+  double cost_limit = 0.0;  // the run's chi
   std::string agent_file;
   uint64_t seed = 0;
 };

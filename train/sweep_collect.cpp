@@ -36,7 +36,7 @@ const std::vector<std::string>& results_columns() {
   static const std::vector<std::string> cols = {
       "id", "index", "env", "agent", "label", "seed", "steps", "cost_limit", "episodes", "return_mean",
       "return_std", "cost_mean", "cost_std", "length_mean", "wall_seconds", "gradient_mse", "contrast_error",
-      "entropy_error", "layouts"};
+      "entropy_error", "layouts", "cost_median", "cost_above_limit"};
   return cols;
 }
 
@@ -65,7 +65,8 @@ CollectReport collect_sweep(const std::string& dir, const SweepManifest& m) {
         field(it.label), std::to_string(it.seed), std::to_string(it.steps), num(r, "cost_limit"),
         num(ev, "episodes"), num(ev, "return_mean"), num(ev, "return_std"), num(ev, "cost_mean"),
         num(ev, "cost_std"), num(ev, "length_mean"), num(r, "wall_seconds"), num(cm, "gradient_mse"),
-        num(cm, "contrast_error"), num(cm, "entropy_error"), layouts};
+        num(cm, "contrast_error"), num(cm, "entropy_error"), layouts, num(ev, "cost_median"),
+        num(ev, "cost_above_limit")};
     for (size_t i = 0; i < row.size(); ++i) csv += (i ? "," : "") + row[i];
     csv += "\n";
     ++rep.rows;

@@ -77,9 +77,11 @@ nlohmann::json train_or_resume(const SweepItem& it, const ItemPaths& p, const st
   return train_new_run(request_of(it, progress), p.run, /*force=*/true);
 }
 
-nlohmann::json eval_json(const EvalSummary& s) {
-  return {{"episodes", s.episodes},       {"return_mean", s.return_mean}, {"return_std", s.return_std},
-          {"cost_mean", s.cost_mean},     {"cost_std", s.cost_std},       {"length_mean", s.length_mean}};
+nlohmann::json eval_json(const EvalReport& r) {
+  const EvalSummary& s = r.summary;
+  return {{"episodes", s.episodes},         {"return_mean", s.return_mean}, {"return_std", s.return_std},
+          {"cost_mean", s.cost_mean},       {"cost_std", s.cost_std},       {"cost_median", r.tail.median},
+          {"cost_above_limit", r.tail.above_limit}, {"length_mean", s.length_mean}};
 }
 
 // Table 2's metrics for one run: each layout has its own ground truth; the item reports their mean.
@@ -159,7 +161,7 @@ ItemOutcome run_sweep_item(const std::string& sweep_dir, const SweepItem& it, co
                              {"agent", it.agent},   {"label", it.label}, {"seed", it.seed},
                              {"steps", it.steps},   {"status", "completed"},
                              {"cost_limit", final_json.value("cost_limit", 0.0)},
-                             {"eval", eval_json(ev.summary)}, {"eval_seed", ev.seed},
+                             {"eval", eval_json(ev)}, {"eval_seed", ev.seed},
                              {"final_test", final_json.value("final_test", nlohmann::json())},
                              {"parameter_hash", final_json.value("parameter_hash", "")}};
     if (it.costmap_layouts > 0) result["costmap"] = costmaps(it, p);

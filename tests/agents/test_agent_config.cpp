@@ -66,5 +66,22 @@ TEST(AgentConfig, AlgoNames) {
   EXPECT_THROW(parse_algo("SC"), UscError);
 }
 
+// The shipped default caps lambda at 0.05: training says so for a constrained agent, not for DDPG or a free cap.
+TEST(AgentConfig, LambdaCapNoticeNamesTheCapAndTheConfigThatFreesIt) {
+  AgentConfig c;
+  c.algo = Algo::SC;
+  c.lambda_max = 0.05;
+  c.cost_limit = 25;
+  const std::string n = lambda_cap_notice(c);
+  EXPECT_NE(n.find("agent.lambda.max = 0.05"), std::string::npos) << n;
+  EXPECT_NE(n.find("cost limit 25"), std::string::npos) << n;
+  EXPECT_NE(n.find("configs/field.yaml"), std::string::npos) << n;
+  c.lambda_max = 1.0;
+  EXPECT_EQ(lambda_cap_notice(c), "");
+  c.lambda_max = 0.05;
+  c.algo = Algo::DDPG;
+  EXPECT_EQ(lambda_cap_notice(c), "") << "DDPG has no multiplier";
+}
+
 }  // namespace
 }  // namespace usc

@@ -163,6 +163,31 @@ TEST(Lagrange, StartStepsDelayTheFirstEpoch) {
   EXPECT_DOUBLE_EQ(l.lambda(), 0.2);
 }
 
+// OmniSafe's off-policy rule: an update at every step (epoch_steps 1) on the mean of the last `window`
+// episodes, none before the first episode ends; episodes that ended in earlier epochs still count.
+TEST(Lagrange, TheWindowSignalUpdatesEveryEpochOnTheLastEpisodes) {
+  LagrangeConfig c;
+  c.lr = 0.1;
+  c.cost_limit = 1.0;
+  c.epoch_steps = 1;
+  c.window = 2;
+  c.epoch_window = true;
+  Lagrange l;
+  l.init(c);
+  for (int i = 0; i < 3; ++i) l.env_step();
+  EXPECT_EQ(l.lambda(), 0.0) << "no episode yet: no update";
+  l.end_episode(3.0);
+  EXPECT_EQ(l.lambda(), 0.0) << "episode ends do not move lambda in epoch mode";
+  l.env_step();   // mean {3} = 3 -> + 0.1 * 2
+  EXPECT_NEAR(l.lambda(), 0.2, 1e-15);
+  l.env_step();   // the same window again: every step is an update
+  EXPECT_NEAR(l.lambda(), 0.4, 1e-15);
+  l.end_episode(1.0);
+  l.end_episode(0.0);   // the window of 2 drops the 3
+  l.env_step();         // mean {1, 0} = 0.5 -> - 0.05
+  EXPECT_NEAR(l.lambda(), 0.35, 1e-15);
+}
+
 AgentConfig small_config(const std::string& mode, int64_t epoch) {
   AgentConfig c;
   c.algo = Algo::SC;

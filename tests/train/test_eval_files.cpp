@@ -1,6 +1,8 @@
 // Tests train/eval_files.{h,cpp}: eval.csv's rows and columns, eval.json's summary.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "train/eval_files.h"
 
 namespace usc {
@@ -32,12 +34,30 @@ TEST(EvalFiles, OneRowPerEpisodeWithEveryCostPartSeen) {
 
 TEST(EvalFiles, SummaryNamesItsStd) {
   const EvalSummary s = summarize({{1.0, 0.0, 5}, {3.0, 2.0, 5}}, 2);
-  const nlohmann::json j = eval_summary_json(s, 7, "RUN/agent.bin");
+  const std::vector<EpisodeFigures> eps = {{1.0, 0.0, 5}, {3.0, 2.0, 5}};
+  const nlohmann::json j = eval_summary_json(s, cost_tail(eps, 2, 1.0), 1.0, 7, "RUN/agent.bin");
+  EXPECT_EQ(j["cost_median"], 1.0);
+  EXPECT_EQ(j["cost_above_limit"], 0.5);
+  EXPECT_EQ(j["cost_limit"], 1.0);
   EXPECT_EQ(j["return_mean"], 2.0);
   EXPECT_EQ(j["return_std"], 1.0);  // population std of {1, 3}
   EXPECT_EQ(j["cost_std"], 1.0);
   EXPECT_EQ(j["seed"], 7);
   EXPECT_EQ(j["episodes"], 2);
+}
+
+// The tail figures of `usc eval`: one costly episode moves the mean, not the median; "above" is strict.
+TEST(EvalFiles, CostTailIsTheMedianAndTheShareStrictlyAboveChi) {
+  const std::vector<EpisodeFigures> eps = {{0, 0.0, 1}, {0, 25.0, 1}, {0, 900.0, 1}, {0, 3.0, 1}, {0, 30.0, 1}};
+  const CostTail odd = cost_tail(eps, 5, 25.0);
+  EXPECT_EQ(odd.median, 25.0);
+  EXPECT_EQ(odd.above_limit, 0.4) << "900 and 30 are above 25; 25 itself is not";
+  const CostTail even = cost_tail(eps, 4, 25.0);
+  EXPECT_EQ(even.median, 14.0) << "mean of the middle two of {0, 3, 25, 900}";
+  EXPECT_EQ(even.above_limit, 0.25);
+  const CostTail none = cost_tail(eps, 0, 25.0);
+  EXPECT_TRUE(std::isnan(none.median));
+  EXPECT_TRUE(std::isnan(none.above_limit));
 }
 
 }  // namespace
