@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The Table 1 protocol search's verdict (issue 17, docs/results.md "Table 1 protocol").
+"""The Table 1 protocol search's verdict (issue 17, docs/log/README.md; the acceptance it prints was retired by issue 31).
 
 Reads a collected sweep (`usc sweep collect DIR` first) and prints, per env and row, the evaluation's return
 and cost (mean ± sample std over seeds), λ at the end of training (mean, and max over seeds, from each item's
@@ -10,10 +10,10 @@ Two columns show the critics at the end (mean of the last 10 log intervals of me
 seeds): the critics' value of the actor's objective, Q_R(s, π(s)) − λ Q_C(s, π(s)) = −(1 + λ) × actor loss
 (its true value is at most the discounted return), and Q_C on the data's actions (costs are ≥ 0, so is Q_C).
 
-    /usr/bin/python3 scripts/protocol_report.py SWEEP [SWEEP ...] [--baseline CSV] [--min-seeds 5] [--out FILE.md]
+    /usr/bin/python3 docs/log/scripts/protocol_report.py SWEEP [SWEEP ...] [--baseline CSV] [--min-seeds 5] [--out FILE.md]
 
 Several sweeps are read as one (a later stage's rows against the first stage's ddpg rows). --baseline takes
-the ddpg rows from a committed per-seed CSV instead (docs/results/protocol_search.csv: columns as `usc sweep
+the ddpg rows from a committed per-seed CSV instead (docs/log/stage-01-04-first-search/protocol_search.csv: columns as `usc sweep
 collect` writes them); their run folders are not needed, so their λ and critics' cells are "–".
 """
 import argparse
@@ -23,7 +23,9 @@ import os
 import statistics as st
 import sys
 
-from sweep_files import emit, final_lambda   # scripts/sweep_files.py (this folder is on sys.path when run)
+# scripts/sweep_files.py, the project's sweep reader: this script lives beside the log (docs/log/scripts/)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from sweep_files import emit, final_lambda  # noqa: E402
 
 
 def mean_std(v):
