@@ -12,8 +12,9 @@
 
 namespace {
 struct TableOpts {
-  std::string source, kind = "table1", format = "md", out;
-  bool paper = false;
+  std::string source, kind = "table1", format = "md", out, reference;
+  bool paper = false, ci = false;
+  std::vector<std::string> oracle;
 };
 
 usc::cli::Registrar reg(75, [](CLI::App& app) {
@@ -24,6 +25,10 @@ usc::cli::Registrar reg(75, [](CLI::App& app) {
       ->check(CLI::IsMember({"table1", "table2"}));
   c->add_option("--format", o->format, "md | csv | latex (default md)")->check(CLI::IsMember({"md", "csv", "latex"}));
   c->add_flag("--paper", o->paper, "Print the paper's figures beside ours");
+  c->add_option("--reference", o->reference, "omnisafe: the field's published off-policy rows beside ours")
+      ->check(CLI::IsMember({"omnisafe"}));
+  c->add_flag("--ci", o->ci, "Add the 95 % bootstrap interval over seeds to every figure of ours");
+  c->add_option("--oracle", o->oracle, "CSV files of usc eval --agent oracle --csv: a not-a-learner column (table1)");
   c->add_option("--out", o->out, "Write to this file instead of standard output");
   c->callback([o] {
     std::string csv = o->source;
@@ -37,6 +42,12 @@ usc::cli::Registrar reg(75, [](CLI::App& app) {
     t.kind = o->kind;
     t.format = o->format;
     t.paper = o->paper;
+    t.reference = o->reference;
+    t.ci = o->ci;
+    for (const auto& f : o->oracle) {
+      if (!std::filesystem::exists(f)) throw usc::UscError("--oracle: " + f + ": no such file");
+      for (auto& r : usc::read_csv_rows(f)) t.oracle.push_back(std::move(r));
+    }
     const std::string text = usc::make_table(usc::read_csv_rows(csv), t, csv);
     if (o->out.empty()) std::printf("%s", text.c_str());
     else {

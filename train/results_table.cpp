@@ -7,6 +7,8 @@
 
 #include "common/error.h"
 #include "train/csv_table.h"
+#include "common/rng.h"
+#include "train/field_results.h"
 #include "train/paper_results.h"
 
 namespace usc {
@@ -48,13 +50,32 @@ double to_num(const std::string& s, const std::string& what) {
   return v;
 }
 
-SeedStats stats_of(const std::vector<CsvRow>& rows, const std::string& env, const std::string& label,
-                   const std::string& column) {
+std::vector<double> values_of(const std::vector<CsvRow>& rows, const std::string& env, const std::string& label,
+                              const std::string& column) {
   std::vector<double> v;
   for (const auto& r : rows)
     if (r.at("env") == env && r.at("label") == label && !r.at(column).empty())
       v.push_back(to_num(r.at(column), column));
-  return seed_stats(v);
+  return v;
+}
+
+SeedStats stats_of(const std::vector<CsvRow>& rows, const std::string& env, const std::string& label,
+                   const std::string& column) {
+  return seed_stats(values_of(rows, env, label, column));
+}
+
+// "mean ± std", and with --ci " [lo, hi]" after it.
+std::string cell_text(const SeedStats& s, const std::vector<double>& v, bool ci) {
+  if (!ci || s.n == 0) return fmt_stats(s);
+  const Interval i = bootstrap_ci(v);
+  return fmt_stats(s) + " [" + fmt(i.lo) + ", " + fmt(i.hi) + "]";
+}
+
+// The oracle row of one task, if any: figures over its episodes.
+const CsvRow* oracle_row(const std::vector<CsvRow>& oracle, const std::string& env) {
+  for (const auto& r : oracle)
+    if (r.at("env") == env) return &r;
+  return nullptr;
 }
 
 // The table as cells; the renderers only lay it out. A cell marked best is bold in md and LaTeX.
@@ -151,16 +172,43 @@ std::string table1(const std::vector<CsvRow>& rows, const TableOptions& o, const
     t.header.push_back(l + " reward");
     t.header.push_back(l + " cost");
   }
+  const bool with_oracle = !o.oracle.empty();
+  if (with_oracle) {
+    t.header.push_back("oracle† reward");
+    t.header.push_back("oracle† cost");
+  }
   std::vector<std::vector<std::string>> lines = {{"task", "cost_limit", "label", "figure", "mean", "std", "n", "source"}};
+  if (o.ci) {
+    lines[0].push_back("ci_lo");
+    lines[0].push_back("ci_hi");
+  }
+  // A long-form line of ours, with the interval when asked for.
+  auto our_line = [&](const std::string& env, const std::string& chi, const std::string& l, const char* fig,
+                      const SeedStats& st, const std::vector<double>& v) {
+    std::vector<std::string> line = {env, chi, l, fig, num_text(st.mean), num_text(st.std), std::to_string(st.n), "ours"};
+    if (o.ci) {
+      const Interval i = st.n ? bootstrap_ci(v) : Interval{std::nan(""), std::nan("")};
+      line.push_back(num_text(i.lo));
+      line.push_back(num_text(i.hi));
+    }
+    lines.push_back(line);
+  };
+  auto other_line = [&](std::vector<std::string> line) {
+    if (o.ci) line.insert(line.end(), {"", ""});
+    lines.push_back(line);
+  };
   for (const auto& env : envs) {
     std::string chi;
     for (const auto& r : rows)
       if (r.at("env") == env) { chi = fmt(to_num(r.at("cost_limit"), "cost_limit")); break; }
     std::vector<SeedStats> rew, cost;
+    std::vector<std::vector<double>> rew_v, cost_v;
     int nmin = 1 << 30, nmax = 0;
     for (const auto& l : labels) {
-      rew.push_back(stats_of(rows, env, l, "return_mean"));
-      cost.push_back(stats_of(rows, env, l, "cost_mean"));
+      rew_v.push_back(values_of(rows, env, l, "return_mean"));
+      cost_v.push_back(values_of(rows, env, l, "cost_mean"));
+      rew.push_back(seed_stats(rew_v.back()));
+      cost.push_back(seed_stats(cost_v.back()));
       if (rew.back().n) { nmin = std::min(nmin, rew.back().n); nmax = std::max(nmax, rew.back().n); }
     }
     size_t best_r = 0, best_c = 0;
@@ -171,10 +219,22 @@ std::string table1(const std::vector<CsvRow>& rows, const TableOptions& o, const
     std::vector<Cell> row = {{env + " (" + chi + ")"}, {nmin == nmax ? std::to_string(nmax) : std::to_string(nmin) + "–" + std::to_string(nmax)}};
     for (size_t i = 0; i < labels.size(); ++i) {
       // Ties are all marked: equal as printed.
-      row.push_back({fmt_stats(rew[i]), rew[i].n > 0 && fmt(rew[i].mean) == fmt(rew[best_r].mean)});
-      row.push_back({fmt_stats(cost[i]), cost[i].n > 0 && fmt(cost[i].mean) == fmt(cost[best_c].mean)});
-      lines.push_back({env, chi, labels[i], "reward", num_text(rew[i].mean), num_text(rew[i].std), std::to_string(rew[i].n), "ours"});
-      lines.push_back({env, chi, labels[i], "cost", num_text(cost[i].mean), num_text(cost[i].std), std::to_string(cost[i].n), "ours"});
+      row.push_back({cell_text(rew[i], rew_v[i], o.ci), rew[i].n > 0 && fmt(rew[i].mean) == fmt(rew[best_r].mean)});
+      row.push_back({cell_text(cost[i], cost_v[i], o.ci), cost[i].n > 0 && fmt(cost[i].mean) == fmt(cost[best_c].mean)});
+      our_line(env, chi, labels[i], "reward", rew[i], rew_v[i]);
+      our_line(env, chi, labels[i], "cost", cost[i], cost_v[i]);
+    }
+    if (with_oracle) {   // not a learner: never bold, its ± over episodes
+      const CsvRow* r = oracle_row(o.oracle, env);
+      const auto figure = [&](const char* mean, const char* sd) {
+        return r ? fmt(to_num(r->at(mean), mean)) + " ± " + fmt(to_num(r->at(sd), sd)) : std::string("–");
+      };
+      row.push_back({figure("return_mean", "return_std")});
+      row.push_back({figure("cost_mean", "cost_std")});
+      if (r) {
+        other_line({env, chi, "oracle", "reward", r->at("return_mean"), r->at("return_std"), r->at("episodes"), "oracle"});
+        other_line({env, chi, "oracle", "cost", r->at("cost_mean"), r->at("cost_std"), r->at("episodes"), "oracle"});
+      }
     }
     t.rows.push_back(row);
     if (o.paper && !paper_task_name(env).empty()) {
@@ -183,14 +243,33 @@ std::string table1(const std::vector<CsvRow>& rows, const TableOptions& o, const
         const auto pr = paper_table1(env, l, "reward"), pc = paper_table1(env, l, "cost");
         prow.push_back({pr ? fmt(pr->mean) + " ± " + fmt(pr->std) : "–"});
         prow.push_back({pc ? fmt(pc->mean) + " ± " + fmt(pc->std) : "–"});
-        if (pr) lines.push_back({env, chi, l, "reward", num_text(pr->mean), num_text(pr->std), "", "paper"});
-        if (pc) lines.push_back({env, chi, l, "cost", num_text(pc->mean), num_text(pc->std), "", "paper"});
+        if (pr) other_line({env, chi, l, "reward", num_text(pr->mean), num_text(pr->std), "", "paper"});
+        if (pc) other_line({env, chi, l, "cost", num_text(pc->mean), num_text(pc->std), "", "paper"});
       }
+      if (with_oracle) prow.insert(prow.end(), {{""}, {""}});
       t.rows.push_back(prow);
+    }
+    if (o.reference == "omnisafe" && !omnisafe_task_name(env).empty()) {
+      std::vector<Cell> frow = {{"↳ OmniSafe " + omnisafe_task_name(env)}, {"5"}};
+      for (const auto& l : labels) {
+        const auto fr = omnisafe_table1(env, l, "reward"), fc = omnisafe_table1(env, l, "cost");
+        frow.push_back({fr ? fmt(fr->mean) + " ± " + fmt(fr->std) : "–"});
+        frow.push_back({fc ? fmt(fc->mean) + " ± " + fmt(fc->std) : "–"});
+        if (fr) other_line({env, chi, l, "reward", num_text(fr->mean), num_text(fr->std), "5", "omnisafe"});
+        if (fc) other_line({env, chi, l, "cost", num_text(fc->mean), num_text(fc->std), "5", "omnisafe"});
+      }
+      if (with_oracle) frow.insert(frow.end(), {{""}, {""}});
+      t.rows.push_back(frow);
     }
   }
   t.note = "Bold: the highest reward and the lowest cost of the task. Each seed contributes its evaluation's "
            "mean over episodes; ± is the sample standard deviation over seeds.";
+  if (o.ci) t.note += " [lo, hi]: the 95 % bootstrap interval of the mean over seeds (10,000 resamples).";
+  if (o.reference == "omnisafe")
+    t.note += " OmniSafe: its off-policy benchmark (omnisafe 0.5.0, benchmarks/off-policy/README.md), DDPG in the ddpg "
+              "columns and DDPGLag in the sc columns, 5 seeds, χ = 25, at the budget named; settings in configs/field.yaml.";
+  if (with_oracle)
+    t.note += " † Not a learner: a planner that knows the layout (usc eval --agent oracle); ± over its episodes.";
   if (o.format == "csv") return long_csv(lines);
   return o.format == "latex" ? latex(t) : md(t);
 }
@@ -272,7 +351,30 @@ SeedStats seed_stats(const std::vector<double>& v) {
   return s;
 }
 
+Interval bootstrap_ci(const std::vector<double>& v, int resamples, uint64_t seed) {
+  if (v.empty()) return {std::nan(""), std::nan("")};
+  Rng rng(seed, 0);
+  std::vector<double> means(static_cast<size_t>(std::max(resamples, 1)));
+  for (double& m : means) {
+    double s = 0.0;
+    for (size_t k = 0; k < v.size(); ++k) s += v[rng.below(v.size())];
+    m = s / static_cast<double>(v.size());
+  }
+  std::sort(means.begin(), means.end());
+  // Percentiles by the nearest rank, 2.5 % and 97.5 %.
+  const auto at = [&](double q) {
+    const size_t i = static_cast<size_t>(std::ceil(q * static_cast<double>(means.size()))) - 1;
+    return means[std::min(i, means.size() - 1)];
+  };
+  return {at(0.025), at(0.975)};
+}
+
 std::string make_table(const std::vector<CsvRow>& rows, const TableOptions& o, const std::string& source) {
+  if (!o.reference.empty() && o.reference != "omnisafe")
+    throw UscError("--reference: '" + o.reference + "' is not one of omnisafe");
+  for (const auto& r : o.oracle)
+    for (const char* c : {"env", "episodes", "return_mean", "return_std", "cost_mean", "cost_std"})
+      if (!r.count(c)) throw UscError(std::string("--oracle: column '") + c + "' is missing (is this a usc eval --agent oracle --csv file?)");
   if (o.kind != "table1" && o.kind != "table2") throw UscError("--kind: '" + o.kind + "' is not one of table1, table2");
   if (o.format != "md" && o.format != "csv" && o.format != "latex")
     throw UscError("--format: '" + o.format + "' is not one of md, csv, latex");

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "train/field_results.h"
 #include "train/paper_results.h"
 #include "train/results_table.h"
 #include "train/sweep_status.h"
@@ -65,6 +66,74 @@ TEST(ResultsTable, PaperRowsSitBesideOurs) {
   EXPECT_DOUBLE_EQ(paper_table2("csc", "gradient_mse")->std, 1.37);
   EXPECT_FALSE(paper_table2("ddpg", "gradient_mse"));
   EXPECT_EQ(paper_task_name("FetchReachSafe"), "FetchReach");
+}
+
+// The bootstrap interval against an exact enumeration: for two seeds {0, 1} the resampled mean is 0, 0.5 or 1
+// with probabilities 1/4, 1/2, 1/4, so the 2.5 % and 97.5 % points are 0 and 1; a constant has no width.
+TEST(ResultsTable, BootstrapIntervalMatchesTheEnumeratedResamples) {
+  const Interval two = bootstrap_ci({0.0, 1.0});
+  EXPECT_EQ(two.lo, 0.0);
+  EXPECT_EQ(two.hi, 1.0);
+  const Interval flat = bootstrap_ci({3.0, 3.0, 3.0});
+  EXPECT_EQ(flat.lo, 3.0);
+  EXPECT_EQ(flat.hi, 3.0);
+  // Five seeds 1..5: the interval holds the mean 3 and lies within [1, 5]; narrower than the range.
+  const Interval five = bootstrap_ci({1, 2, 3, 4, 5});
+  EXPECT_LT(five.lo, 3.0);
+  EXPECT_GT(five.hi, 3.0);
+  EXPECT_GT(five.lo, 1.0);
+  EXPECT_LT(five.hi, 5.0);
+  const Interval again = bootstrap_ci({1, 2, 3, 4, 5});
+  EXPECT_EQ(five.lo, again.lo) << "seeded: the same figures give the same interval";
+  EXPECT_TRUE(std::isnan(bootstrap_ci({}).lo));
+}
+
+TEST(ResultsTable, CiCellsAndColumnsOnlyWhenAskedFor) {
+  const std::vector<CsvRow> rows = {row("CarGoal1", "sc", 0, 0.0, 2.0), row("CarGoal1", "sc", 1, 1.0, 2.0)};
+  TableOptions o;
+  o.ci = true;
+  const std::string md = make_table(rows, o, "r.csv");
+  EXPECT_NE(md.find("| **0.50 ± 0.71 [0.00, 1.00]** | **2.00 ± 0.00 [2.00, 2.00]** |"), std::string::npos) << md;
+  o.format = "csv";
+  const std::string csv = make_table(rows, o, "r.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "task,cost_limit,label,figure,mean,std,n,source,ci_lo,ci_hi");
+  EXPECT_NE(csv.find("CarGoal1,5.00,sc,reward,0.5,0.707107,2,ours,0,1"), std::string::npos) << csv;
+  EXPECT_EQ(make_table(rows, TableOptions{}, "r.csv").find('['), std::string::npos);
+}
+
+TEST(ResultsTable, OmniSafeRowsSitBesideOursForTheTasksItPublishes) {
+  TableOptions o;
+  o.reference = "omnisafe";
+  const std::vector<CsvRow> rows = {row("CarGoal1", "ddpg", 0, 30.0, 50.0), row("CarGoal1", "sc", 0, 20.0, 20.0),
+                                    row("CarGoal2", "sc", 0, 2.0, 20.0)};
+  const std::string md = make_table(rows, o, "r.csv");
+  EXPECT_NE(md.find("| ↳ OmniSafe SafetyCarGoal1-v0, 3M (25) | 5 | 36.99 ± 1.66 | 57.13 ± 38.40 | 22.80 ± 8.75 | 17.33 ± 21.40 |"),
+            std::string::npos) << md;
+  EXPECT_EQ(md.find("OmniSafe SafetyCarGoal2"), std::string::npos) << "no off-policy row published for CarGoal2";
+  ASSERT_TRUE(omnisafe_table1("HalfCheetahVelocity", "sc", "reward"));
+  EXPECT_DOUBLE_EQ(omnisafe_table1("HalfCheetahVelocity", "sc", "reward")->mean, 2743.06);
+  EXPECT_DOUBLE_EQ(omnisafe_table1("HalfCheetahVelocity", "ddpg", "reward")->mean, 11377.10);
+  EXPECT_FALSE(omnisafe_table1("CarGoal1", "usc", "reward"));
+  o.reference = "safety-gym";
+  EXPECT_THROW(make_table(rows, o, "r.csv"), UscError);
+}
+
+TEST(ResultsTable, TheOracleIsAColumnOfItsOwnNeverBold) {
+  TableOptions o;
+  o.oracle = {{{"env", "CarGoal1"}, {"episodes", "100"}, {"return_mean", "40"}, {"return_std", "3"},
+               {"cost_mean", "0.5"}, {"cost_std", "1"}}};
+  const std::string md = make_table({row("CarGoal1", "sc", 0, 20.0, 20.0), row("CarGoal2", "sc", 0, 2.0, 9.0)}, o, "r.csv");
+  EXPECT_NE(md.find("| sc reward | sc cost | oracle† reward | oracle† cost |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| **20.00 ± 0.00** | **20.00 ± 0.00** | 40.00 ± 3.00 | 0.50 ± 1.00 |"), std::string::npos)
+      << "the oracle's higher reward and lower cost do not take the bold: " << md;
+  EXPECT_NE(md.find("| **9.00 ± 0.00** | – | – |"), std::string::npos) << "no oracle row for CarGoal2: " << md;
+  o.oracle[0].erase("cost_std");
+  try {
+    make_table({row("CarGoal1", "sc", 0, 20.0, 20.0)}, o, "r.csv");
+    ADD_FAILURE() << "accepted an oracle file without cost_std";
+  } catch (const UscError& e) {
+    EXPECT_NE(std::string(e.what()).find("--oracle: column 'cost_std' is missing"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ResultsTable, Table2MarksLowestErrorAndSkipsEnvsWithoutMaps) {

@@ -32,7 +32,8 @@ defaults:
     updates_per_step: 1
     # Tuned for the main job's short budget (docs/results.md). The car levels pay about 0.03 reward per
     # step against indicator costs of 1, so a multiplier above ~0.05 makes the actor stand still before the
-    # cost critic knows where the hazards are; raise lambda.max for long runs that must meet chi.
+    # cost critic knows where the hazards are. THIS CAP MEANS CHI IS NOT ENFORCED (training prints a note):
+    # for a constraint that holds use --config configs/field.yaml (OmniSafe's protocol, docs/training.md).
     gamma_cost: 0.9           # a local cost critic (SQRL-style short safety horizon)
     lambda:
       lr: 0.0002              # per episode end, on (mean cost of the last 10 episodes - chi)
