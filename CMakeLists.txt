@@ -79,11 +79,12 @@ usc_library(usc_env       testbed/core   DEPS usc_common Eigen3::Eigen Threads::
 usc_library(usc_car       testbed/car    DEPS usc_env usc_hazard box2d::box2d)
 usc_library(usc_mujoco    testbed/mujoco DEPS usc_env usc_hazard mujoco::mujoco)
 usc_library(usc_testbed   testbed        DEPS usc_car usc_mujoco)
+usc_library(usc_planning  testbed/planning DEPS usc_car)  # clearance field, planner, oracle (issue 33)
 usc_library(usc_nn        agents/nn      DEPS usc_common Eigen3::Eigen)
 # Eigen's GEMM/solve blocking buffers go on the stack instead of the heap: agent updates allocate nothing.
 target_compile_definitions(usc_nn PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=4194304)
 usc_library(usc_agents    agents         DEPS usc_nn)
-usc_library(usc_metrics   metrics        DEPS usc_car PkgConfig::CAIRO)
+usc_library(usc_metrics   metrics        DEPS usc_car usc_planning PkgConfig::CAIRO)
 usc_library(usc_config    train/config   DEPS usc_agents yaml-cpp)
 usc_library(usc_train     train          DEPS usc_testbed usc_config usc_metrics)
 

@@ -21,8 +21,13 @@ usc::cli::Registrar reg(10, [](CLI::App& app) {
       j.push_back({{"id", e.id}, {"family", e.family}, {"obs_dim", e.obs_dim}, {"act_dim", e.act_dim},
                    {"max_episode_steps", e.max_episode_steps}, {"cost_limit", e.cost_limit}});
     }
+    nlohmann::json aliases = nlohmann::json::object();
+    for (const auto& a : usc::env_aliases()) {
+      std::printf("%-22s alias of %s\n", a.alias.c_str(), a.id.c_str());
+      aliases[a.alias] = a.id;
+    }
     std::printf("Any scenario file path (e.g. scenarios/examples/maze_of_boxes.yaml) is also an env id.\n");
-    if (*json) std::printf("%s\n", nlohmann::json{{"envs", j}}.dump().c_str());
+    if (*json) std::printf("%s\n", nlohmann::json{{"envs", j}, {"aliases", aliases}}.dump().c_str());
   });
 });
 }  // namespace

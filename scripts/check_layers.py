@@ -22,12 +22,13 @@ ALLOWED = {
     "testbed/car": ENV_CHAIN,
     "testbed/mujoco": ENV_CHAIN,
     "testbed": ENVS,
+    "testbed/planning": ENV_CHAIN + ["testbed/car"],
     "agents/nn": ["common"],
     "agents": ["common", "agents/nn"],
-    "metrics": ENVS + ["testbed"],
+    "metrics": ENVS + ["testbed", "testbed/planning"],
     "train/config": AGENTS,
-    "train": ENVS + ["testbed", "metrics", "train/config"] + AGENTS,
-    "cli": ENVS + ["testbed", "metrics", "train/config", "train"] + AGENTS,
+    "train": ENVS + ["testbed", "testbed/planning", "metrics", "train/config"] + AGENTS,
+    "cli": ENVS + ["testbed", "testbed/planning", "metrics", "train/config", "train"] + AGENTS,
 }
 # Folders on top of everything: they may include any project header.
 TOP = ("tests", "bench", "fuzz", "python")

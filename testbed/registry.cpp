@@ -22,14 +22,32 @@ std::vector<std::string> mujoco_ids() {
 #endif
 }
 
+// Safety-Gymnasium names its car levels Safety{Agent}{Task}{Level}-v0 (spec §1).
+const char* const kAliased[] = {"CarGoal0", "CarGoal1", "CarGoal2", "CarButton0", "CarButton1", "CarButton2"};
+
 }  // namespace
 
-bool is_car_env(const std::string& id) {
+std::vector<EnvAlias> env_aliases() {
+  std::vector<EnvAlias> out;
+  for (const char* id : kAliased) out.push_back({std::string("Safety") + id + "-v0", id});
+  return out;
+}
+
+std::string canonical_env_id(const std::string& id) {
+  if (id.size() < 10 || id.compare(0, 6, "Safety") != 0 || id.compare(id.size() - 3, 3, "-v0") != 0) return id;
+  for (const char* k : kAliased)
+    if (id.compare(6, id.size() - 9, k) == 0) return k;
+  return id;
+}
+
+bool is_car_env(const std::string& id_or_alias) {
+  const std::string id = canonical_env_id(id_or_alias);
   const auto b = builtin_scenario_ids();
   return is_scenario_file_id(id) || std::find(b.begin(), b.end(), id) != b.end();
 }
 
-std::unique_ptr<Env> make_env(const std::string& id) {
+std::unique_ptr<Env> make_env(const std::string& id_or_alias) {
+  const std::string id = canonical_env_id(id_or_alias);
   const auto builtins = builtin_scenario_ids();
   if (std::find(builtins.begin(), builtins.end(), id) != builtins.end())
     return std::make_unique<CarEnv>(load_builtin_scenario(id), id);
@@ -40,7 +58,8 @@ std::unique_ptr<Env> make_env(const std::string& id) {
   std::string valid;
   for (const auto& b : builtins) valid += (valid.empty() ? "" : ", ") + b;
   for (const auto& m : mujoco_ids()) valid += ", " + m;
-  throw UscError("--env: unknown env id '" + id + "' (valid: " + valid + ", or a path to a scenario .yaml file)");
+  throw UscError("--env: unknown env id '" + id + "' (valid: " + valid +
+                 ", their Safety-Gymnasium ids such as SafetyCarGoal1-v0, or a path to a scenario .yaml file)");
 }
 
 std::vector<std::string> registered_env_ids() {

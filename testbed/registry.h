@@ -20,6 +20,13 @@ struct EnvListing {
 };
 
 std::unique_ptr<Env> make_env(const std::string& id);
+// Safety-Gymnasium's ids for the same levels ("SafetyCarGoal1-v0" -> "CarGoal1", CarGoal0-2 and CarButton0-2):
+// the id itself when it is no alias. make_env, is_car_env and every caller of them accept either.
+std::string canonical_env_id(const std::string& id);
+struct EnvAlias {
+  std::string alias, id;
+};
+std::vector<EnvAlias> env_aliases();
 // The built-in ids in listing order, without building an env (list_envs builds every one: MuJoCo warm-ups).
 std::vector<std::string> registered_env_ids();
 std::vector<EnvListing> list_envs();

@@ -65,7 +65,7 @@ VectorEnv::Factory env_factory(const std::string& id, const pyb::dict& overrides
     throw pyb::type_error("make(): " + id + " takes no keyword overrides (they change car level scenario fields: " +
                           kValidKeys + ")");
   }
-  auto sc = std::make_shared<Scenario>(load_scenario(id));
+  auto sc = std::make_shared<Scenario>(load_scenario(canonical_env_id(id)));  // Safety-Gymnasium ids too
   for (const auto& kv : overrides) apply(*sc, pyb::str(kv.first), kv.second);
   return [sc, id](int) { return std::make_unique<CarEnv>(*sc, id); };
 }
