@@ -81,16 +81,8 @@ void ReplayBuffer::prepare_batch(Batch& b, int n) const {
 void ReplayBuffer::sample(Rng& rng, Batch& b) const {
   if (size_ <= 0) throw UscError("replay: sample from an empty buffer");
   if (last_idx_.size() != static_cast<size_t>(b.size())) last_idx_.resize(static_cast<size_t>(b.size()));   // first call only
-  for (int k = 0; k < b.size(); ++k) {
-    const int i = static_cast<int>(rng.below(static_cast<uint64_t>(size_)));
-    last_idx_[static_cast<size_t>(k)] = i;
-    b.obs.col(k) = obs.col(i);
-    b.act.col(k) = act.col(i);
-    b.next_obs.col(k) = next_obs.col(i);
-    b.rew(k) = rew(i);
-    b.cost(k) = cost(i);
-    b.done(k) = done(i);
-  }
+  for (int k = 0; k < b.size(); ++k) last_idx_[static_cast<size_t>(k)] = static_cast<int>(rng.below(static_cast<uint64_t>(size_)));
+  gather(last_idx_.data(), b.size(), b);
 }
 
 void ReplayBuffer::gather(const int* idx, int n, Batch& b) const {

@@ -22,6 +22,10 @@ std::string format_exact(double v);
 // after 40 characters with "...".
 std::string printable(const std::string& s);
 
+// A CSV field as RFC 4180 writes it: as it is, or in double quotes (quotes doubled) when it holds a comma,
+// a quote or a line break. Env ids and scenario paths may hold any of them.
+std::string csv_field(const std::string& s);
+
 // Levenshtein distance between a and b (insert, delete, substitute: cost 1 each).
 size_t edit_distance(const std::string& a, const std::string& b);
 

@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "train/csv_table.h"
 #include "common/rng.h"
+#include "common/text.h"
 #include "train/field_results.h"
 #include "train/paper_results.h"
 
@@ -103,13 +104,6 @@ std::string md(const Table& t) {
   }
   if (!t.note.empty()) s += "\n" + t.note + "\n";
   return s;
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 std::string latex_escape(const std::string& s) {
@@ -237,30 +231,24 @@ std::string table1(const std::vector<CsvRow>& rows, const TableOptions& o, const
       }
     }
     t.rows.push_back(row);
-    if (o.paper && !paper_task_name(env).empty()) {
-      std::vector<Cell> prow = {{"↳ paper " + paper_task_name(env)}, {""}};
+    // A published row under ours: per label its reward and cost from `lookup`, or "–".
+    const auto reference_row = [&](const std::string& name, const std::string& n, const std::string& source,
+                                   const auto& lookup) {
+      std::vector<Cell> prow = {{name}, {n}};
       for (const auto& l : labels) {
-        const auto pr = paper_table1(env, l, "reward"), pc = paper_table1(env, l, "cost");
-        prow.push_back({pr ? fmt(pr->mean) + " ± " + fmt(pr->std) : "–"});
-        prow.push_back({pc ? fmt(pc->mean) + " ± " + fmt(pc->std) : "–"});
-        if (pr) other_line({env, chi, l, "reward", num_text(pr->mean), num_text(pr->std), "", "paper"});
-        if (pc) other_line({env, chi, l, "cost", num_text(pc->mean), num_text(pc->std), "", "paper"});
+        for (const char* fig : {"reward", "cost"}) {
+          const auto v = lookup(env, l, fig);
+          prow.push_back({v ? fmt(v->mean) + " ± " + fmt(v->std) : "–"});
+          if (v) other_line({env, chi, l, fig, num_text(v->mean), num_text(v->std), n, source});
+        }
       }
       if (with_oracle) prow.insert(prow.end(), {{""}, {""}});
       t.rows.push_back(prow);
-    }
-    if (o.reference == "omnisafe" && !omnisafe_task_name(env).empty()) {
-      std::vector<Cell> frow = {{"↳ OmniSafe " + omnisafe_task_name(env)}, {"5"}};
-      for (const auto& l : labels) {
-        const auto fr = omnisafe_table1(env, l, "reward"), fc = omnisafe_table1(env, l, "cost");
-        frow.push_back({fr ? fmt(fr->mean) + " ± " + fmt(fr->std) : "–"});
-        frow.push_back({fc ? fmt(fc->mean) + " ± " + fmt(fc->std) : "–"});
-        if (fr) other_line({env, chi, l, "reward", num_text(fr->mean), num_text(fr->std), "5", "omnisafe"});
-        if (fc) other_line({env, chi, l, "cost", num_text(fc->mean), num_text(fc->std), "5", "omnisafe"});
-      }
-      if (with_oracle) frow.insert(frow.end(), {{""}, {""}});
-      t.rows.push_back(frow);
-    }
+    };
+    if (o.paper && !paper_task_name(env).empty())
+      reference_row("↳ paper " + paper_task_name(env), "", "paper", paper_table1);
+    if (o.reference == "omnisafe" && !omnisafe_task_name(env).empty())
+      reference_row("↳ OmniSafe " + omnisafe_task_name(env), "5", "omnisafe", omnisafe_table1);
   }
   t.note = "Bold: the highest reward and the lowest cost of the task. Each seed contributes its evaluation's "
            "mean over episodes; ± is the sample standard deviation over seeds.";

@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/text.h"
 #include "train/sweep_item.h"
 
 namespace usc {
@@ -20,14 +21,6 @@ std::string num(const nlohmann::json& j, const char* key) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-
-// Env ids and scenario paths may hold commas or quotes: quote them as RFC 4180 does.
-std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 }  // namespace
@@ -61,8 +54,8 @@ CollectReport collect_sweep(const std::string& dir, const SweepManifest& m) {
     const nlohmann::json cm = r.contains("costmap") ? r["costmap"].at("mean") : nlohmann::json::object();
     const std::string layouts = r.contains("costmap") ? std::to_string(r["costmap"].at("layouts").size()) : "";
     const std::vector<std::string> row = {
-        it.id,          std::to_string(it.index), field(it.env),          it.agent,
-        field(it.label), std::to_string(it.seed), std::to_string(it.steps), num(r, "cost_limit"),
+        it.id,          std::to_string(it.index), csv_field(it.env),          it.agent,
+        csv_field(it.label), std::to_string(it.seed), std::to_string(it.steps), num(r, "cost_limit"),
         num(ev, "episodes"), num(ev, "return_mean"), num(ev, "return_std"), num(ev, "cost_mean"),
         num(ev, "cost_std"), num(ev, "length_mean"), num(r, "wall_seconds"), num(cm, "gradient_mse"),
         num(cm, "contrast_error"), num(cm, "entropy_error"), layouts, num(ev, "cost_median"),

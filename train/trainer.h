@@ -89,6 +89,9 @@ class Trainer {
   // Checkpoints and resume (trainer_checkpoint.cpp).
   TrainerState state() const;
   void load_state(const TrainerState& s, const std::string& file);
+  // The members a checkpoint stores as they are, named once for both directions: f(member, state field).
+  template <class Self, class State, class F>
+  static void plain_fields(Self& self, State& s, F&& f);
   void replay_episode_prefix(uint64_t expected_hash, const std::string& file);
   uint64_t obs_hash() const;
 

@@ -17,32 +17,37 @@ uint64_t Trainer::obs_hash() const {
   return h.value();
 }
 
+template <class Self, class State, class F>
+void Trainer::plain_fields(Self& t, State& s, F&& f) {
+  f(t.steps_, s.steps);
+  f(t.episodes_, s.episodes);
+  f(t.updates_, s.updates);
+  f(t.test_rounds_, s.test_rounds);
+  f(t.in_episode_, s.in_episode);
+  f(t.ep_len_, s.ep_len);
+  f(t.interval_, s.interval);
+  f(t.recent_, s.recent);
+  f(t.recent_n_, s.recent_n);
+  f(t.last_ep_, s.last_ep);
+  f(t.has_test_, s.has_test);
+  f(t.last_test_, s.last_test);
+  f(t.last_test_step_, s.last_test_step);
+  f(t.last_row_step_, s.last_row_step);
+  f(t.times_, s.times);
+}
+
 TrainerState Trainer::state() const {
   TrainerState s;
   s.env = opts_.config.env_id;
   s.agent = opts_.config.agent_name;
   s.seed = tc_.seed;
-  s.steps = steps_;
-  s.episodes = episodes_;
-  s.updates = updates_;
-  s.test_rounds = test_rounds_;
-  s.in_episode = in_episode_;
-  s.ep_len = ep_len_;
+  plain_fields(*this, s, [](const auto& mine, auto& stored) { stored = mine; });
   s.ep_ret = ep_ret_;
   s.ep_cost = ep_cost_;
   s.obs_hash = in_episode_ ? obs_hash() : 0;
   s.episode_actions.assign(actions_.data(), actions_.data() + static_cast<size_t>(actions_.rows()) * ep_len_);
-  s.interval = interval_;
-  s.recent = recent_;
-  s.recent_n = recent_n_;
-  s.last_ep = last_ep_;
-  s.has_test = has_test_;
-  s.last_test = last_test_;
-  s.last_test_step = last_test_step_;
-  s.last_row_step = last_row_step_;
   s.applicable = guard_.applicable();
   s.time_s = now_s();
-  s.times = times_;
   s.progress_bytes = log_ ? log_->progress_bytes() : 0;
   s.metrics_bytes = log_ ? log_->metrics_bytes() : 0;
   return s;
@@ -67,23 +72,9 @@ CheckpointRef Trainer::checkpoint() {
 }
 
 void Trainer::load_state(const TrainerState& s, const std::string& file) {
-  steps_ = s.steps;
-  episodes_ = s.episodes;
-  updates_ = s.updates;
-  test_rounds_ = s.test_rounds;
-  in_episode_ = s.in_episode;
-  ep_len_ = s.ep_len;
-  interval_ = s.interval;
-  recent_ = s.recent;
-  recent_n_ = s.recent_n;
-  last_ep_ = s.last_ep;
-  has_test_ = s.has_test;
-  last_test_ = s.last_test;
-  last_test_step_ = s.last_test_step;
-  last_row_step_ = s.last_row_step;
+  plain_fields(*this, s, [](auto& mine, const auto& stored) { mine = stored; });
   guard_.set_applicable(s.applicable);
   time_offset_ = s.time_s;
-  times_ = s.times;
   const auto& acts = s.episode_actions;
   if (ep_len_ < 0 || ep_len_ > ep_limit_ || static_cast<Eigen::Index>(acts.size()) != actions_.rows() * ep_len_)
     throw UscError(file + ": episode_actions: " + std::to_string(acts.size()) + " values do not match ep_len " +

@@ -61,3 +61,11 @@ TEST(EditDistance, CountsInsertDeleteSubstitute) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);
 }
+
+TEST(Text, CsvFieldQuotesOnlyWhatNeedsIt) {
+  EXPECT_EQ(csv_field("CarGoal1"), "CarGoal1");
+  EXPECT_EQ(csv_field("levels/a,b.yaml"), "\"levels/a,b.yaml\"");
+  EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(csv_field(""), "");
+}
