@@ -7,7 +7,7 @@ namespace usc {
 namespace {
 
 constexpr double kBoxMargin = 0.5;
-constexpr double kGridCap = 0.6;   // m: clearance beyond this is "far" for the oracle
+constexpr double kGridCap = 0.3;   // m of effective clearance that matter: margin + soft range, and some
 constexpr int kMaxPathPoints = 1 << 16;
 
 const ObjectGroup* goal_group(const Scenario& s) { return s.find(ObjectKind::Goal); }
@@ -24,6 +24,7 @@ OraclePolicy::OraclePolicy(const CarEnv& env, const OracleOptions& opt)
   opt_.tracker.saturation = env.scenario().torque_saturation;
   base_.resize(planning_box(env.scenario()), opt_.cell);
   work_.resize(planning_box(env.scenario()), opt_.cell);
+  goal_base_.resize(planning_box(env.scenario()), opt_.cell);
   path_.points.reserve(kMaxPathPoints);
   const int n = env.scenario().total_objects();
   for (auto* v : {&all_, &statics_, &buttons_, &movers_}) v->reserve(static_cast<size_t>(n));
@@ -47,14 +48,15 @@ void OraclePolicy::reset() {
   base_.add(statics_, false);
   target_button_ = -2;
   replans_ = 0;
+  backoff_ = 0;
+  dynamic_ = false;
   replan();
 }
 
 bool OraclePolicy::try_plan(bool swept_movers, double margin, bool escape) {
   const Scenario& sc = env_.scenario();
-  work_.copy_from(base_);
-  for (const Obstacle& b : buttons_)
-    if (sc.task != Task::Button || b.index != env_.goal_button()) work_.add(b, false);
+  // The static objects and every button but the goal one: built once per goal (replan()).
+  work_.copy_from(goal_base_);
   const double t = env_.sim_time();
   for (Obstacle& m : movers_) {
     if (swept_movers) {
@@ -93,22 +95,28 @@ bool OraclePolicy::try_plan(bool swept_movers, double margin, bool escape) {
 void OraclePolicy::replan() {
   ++replans_;
   since_plan_ = 0;
+  const bool same_goal = target_.x == env_.goal().x && target_.y == env_.goal().y;
   target_ = env_.goal();
   target_button_ = env_.scenario().task == Task::Button ? env_.goal_button() : -1;
-  dynamic_ = false;
+  const bool movers = !movers_.empty();
+  if (!same_goal || replans_ == 1) {
+    goal_base_.copy_from(base_);
+    for (const Obstacle& b : buttons_)
+      if (env_.scenario().task != Task::Button || b.index != env_.goal_button()) goal_base_.add(b, false);
+  }
   bool ok = false;
-  for (double m : {opt_.margin, 0.5 * opt_.margin, 0.0}) {
-    if ((ok = try_plan(true, m, false))) break;
+  // Around the whole region a moving object sweeps first (zero cost whatever the timing); if that is
+  // closed, against where the objects are now, replanned every few steps until the goal changes.
+  if (!(movers && dynamic_ && same_goal)) {
+    dynamic_ = false;
+    ok = try_plan(true, opt_.margin, false);
+    if (!ok && !movers) ok = try_plan(false, 0.0, false);
   }
-  if (!ok && !movers_.empty()) {
+  if (!ok && movers) {
     dynamic_ = true;
-    for (double m : {opt_.margin, 0.0})
-      if ((ok = try_plan(false, m, false))) break;
+    ok = try_plan(false, opt_.margin, false) || try_plan(false, 0.0, false);
   }
-  if (!ok) {
-    dynamic_ = !movers_.empty();
-    ok = try_plan(!dynamic_, 0.0, true);
-  }
+  if (!ok) ok = try_plan(!movers, 0.0, true);  // the least cost when there is no zero-cost way
   if (!ok) path_.points.assign(1, target_);
   tracker_.set_path(path_.points);
 }
@@ -118,6 +126,14 @@ void OraclePolicy::act(double* action) {
   const bool new_goal = g.x != target_.x || g.y != target_.y ||
                         (env_.scenario().task == Task::Button && env_.goal_button() != target_button_);
   ++since_plan_;
+  // A pressed button is solid and costs again once the timer runs out: back away from it first.
+  if (new_goal && env_.scenario().task == Task::Button && target_button_ >= 0) backoff_ = opt_.backoff_steps;
+  if (backoff_ > 0) {
+    if (new_goal) replan();        // takes the new target, so the press is seen once
+    if (--backoff_ == 0) replan();  // from where the car stands after backing off
+    action[0] = action[1] = -opt_.tracker.saturation;
+    return;
+  }
   if (new_goal || (dynamic_ && since_plan_ >= opt_.moving_replan_steps) || tracker_.cross_track() > opt_.off_path)
     replan();
   tracker_.act(env_.car_pose(), env_.yaw_rate(), opt_.tracker, action);

@@ -20,8 +20,9 @@ struct OracleOptions {
   double soft_range = 0.15;      // m over which a path prefers more clearance
   double soft_weight = 1.5;
   double horizon = 0.5;          // s: a moving object planned around at its current pose is grown by speed x this
-  int moving_replan_steps = 6;   // replan period against moving objects' current poses
+  int moving_replan_steps = 8;   // replan period against moving objects' current poses
   double off_path = 0.15;        // m from the path: replan
+  int backoff_steps = 8;         // Button tasks: steps of full reverse after a press (the timer is 10)
   TrackerOptions tracker;
 };
 
@@ -44,7 +45,7 @@ class OraclePolicy {
 
   const CarEnv& env_;
   OracleOptions opt_;
-  ClearanceGrid base_, work_;
+  ClearanceGrid base_, goal_base_, work_;
   GridPlanner planner_;
   PathTracker tracker_;
   Path path_;
@@ -54,6 +55,7 @@ class OraclePolicy {
   int since_plan_ = 0;
   bool dynamic_ = false;
   int replans_ = 0;
+  int backoff_ = 0;
 };
 
 }  // namespace usc
