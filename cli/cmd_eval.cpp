@@ -105,7 +105,7 @@ usc::cli::Registrar reg(24, [](CLI::App& app) {
   c->add_flag("--json", o->json, "Print one JSON object as the last line");
   c->add_option("--csv", o->csv, "Also write the summary as a one-row CSV (atomically)");
   c->callback([o] {
-    if (o->run.empty() && o->env.empty()) throw usc::UscError("eval: give --run DIR, or --env ID --agent oracle");
+    if (o->run.empty() && o->env.empty()) throw usc::UscError("--run is required (a run folder), or --env ID --agent oracle for the oracle");
     if (!o->env.empty()) {
       if (o->agent.empty()) throw usc::UscError("--agent: required with --env (valid: oracle)");
       eval_oracle(*o);

@@ -62,7 +62,15 @@ TEST(ScenarioReport, BadInputsAreOneLineAndWriteNothing) {
                             "objects:\n  - kind: goal\n    poses: [[0.5, 0.5]]\n  - kind: hazard\n"
                             "    shape: {type: box, half_extents: [3, 3]}\n    poses: [[0, 0]]\n"
                             "cost: {hazard_mode: footprint}\n";
+  const std::string walled = d + "/walled.yaml";  // the goal sits in a closed ring of hazard walls
+  std::ofstream(walled) << "name: Walled\nplacement: {extents: [-1.5, -1.5, 1.5, 1.5]}\nagent: {pose: [-1, 0, 0]}\n"
+                           "objects:\n  - kind: goal\n    poses: [[0.8, 0.0]]\n  - kind: hazard\n    name: ring\n"
+                           "    shape: {type: box, half_extents: [0.5, 0.05]}\n"
+                           "    poses: [[0.8, 0.45, 0], [0.8, -0.45, 0], [0.35, 0, 1.5707963], [1.25, 0, 1.5707963]]\n"
+                           "cost: {hazard_mode: footprint}\n";
   const struct { std::vector<std::string> args; std::string want; } cases[] = {
+      {{"scenario", "report", walled, "--seeds", "0-4", "--out", d + "/pics"},
+       "walled.yaml:5:5: objects[goal]: unreachable without cost in all 5 layouts"},
       {{"scenario", "report", covered, "--out", d + "/pics"}, "covered.yaml: placement.extents: the arena has no free cell"},
       {{"scenario", "report", "CarGoal1", "--seeds", "5-2", "--out", d + "/pics"}, "--seeds: the range is empty"},
       {{"scenario", "report", "CarGoal7", "--out", d + "/pics"}, "CarGoal7"},
