@@ -87,6 +87,9 @@ usc_library(usc_agents    agents         DEPS usc_nn)
 usc_library(usc_metrics   metrics        DEPS usc_car usc_planning PkgConfig::CAIRO)
 usc_library(usc_config    train/config   DEPS usc_agents yaml-cpp)
 usc_library(usc_train     train          DEPS usc_testbed usc_config usc_metrics)
+usc_library(usc_sweep     sweep          DEPS usc_train)    # grids and their runs: local pool, Slurm
+usc_library(usc_report    report         DEPS usc_sweep)    # tables, plots, the paper's and the field's figures
+usc_library(usc_video     video          DEPS usc_train)    # episode videos
 
 # The MuJoCo models are read from the source tree (testbed/mujoco/mujoco_model.cpp). Private to that
 # library, so no other object file depends on where the checkout lives (ccache shares them).
@@ -94,7 +97,7 @@ target_compile_definitions(usc_mujoco PRIVATE USC_SOURCE_DIR="${CMAKE_CURRENT_SO
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(usc ${cli_srcs})
-target_link_libraries(usc PRIVATE usc_train CLI11::CLI11)
+target_link_libraries(usc PRIVATE usc_report usc_video CLI11::CLI11)
 set_target_properties(usc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(USC_FUZZ)
@@ -117,7 +120,7 @@ if(USC_BUILD_TESTS)
         if(TARGET usc_${suite})
           set(suite_lib usc_${suite})
         else()
-          set(suite_lib usc_train)
+          set(suite_lib usc_report usc_video)
         endif()
         target_link_libraries(usc_tests_${suite} PRIVATE ${suite_lib} GTest::gtest GTest::gtest_main Threads::Threads)
         target_compile_definitions(usc_tests_${suite} PRIVATE USC_BINARY_DIR="${CMAKE_BINARY_DIR}"
@@ -125,7 +128,7 @@ if(USC_BUILD_TESTS)
         # Only the two files that key float results by CPU see its name (others need not rebuild per CPU).
         set_source_files_properties(tests/reliability/test_golden.cpp tests/train/test_trainer.cpp
                                     PROPERTIES COMPILE_DEFINITIONS "USC_NATIVE_ARCH=\"${USC_NATIVE_ARCH}\"")
-        if(NOT TARGET usc_${suite} OR suite STREQUAL "train")
+        if(NOT TARGET usc_${suite} OR suite MATCHES "^(train|sweep|report|video)$")
           add_dependencies(usc_tests_${suite} usc)  # suites that drive the command line
         endif()
         gtest_discover_tests(usc_tests_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${suite})
@@ -138,6 +141,10 @@ if(USC_BUILD_TESTS)
   add_test(NAME layers COMMAND ${USC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py
            ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(layers PROPERTIES LABELS layers)
+  # Every relative link and picture in README.md and docs/ resolves, headings included.
+  add_test(NAME doc_links COMMAND ${USC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_links.py --anchors
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(doc_links PROPERTIES LABELS docs)
 endif()
 
 if(USC_PYTHON)
@@ -150,6 +157,6 @@ if(USC_BUILD_BENCH)
   foreach(b ${bench_srcs})
     get_filename_component(bname ${b} NAME_WE)
     add_executable(${bname} ${b})
-    target_link_libraries(${bname} PRIVATE usc_train benchmark::benchmark)
+    target_link_libraries(${bname} PRIVATE usc_report usc_video benchmark::benchmark)
   endforeach()
 endif()

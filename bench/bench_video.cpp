@@ -9,8 +9,8 @@
 #include "metrics/video_frame.h"
 #include "scenarios/scenario_loader.h"
 #include "testbed/car/car_env.h"
-#include "train/video_episode.h"
-#include "train/video_overlay.h"
+#include "video/video_episode.h"
+#include "video/video_overlay.h"
 
 namespace {
 

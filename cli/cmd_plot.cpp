@@ -6,11 +6,11 @@
 
 #include "cli/command.h"
 #include "common/error.h"
-#include "train/plot_curves.h"
-#include "train/plot_tradeoff.h"
-#include "train/results_table.h"
-#include "train/sweep_collect.h"
-#include "train/sweep_plan.h"
+#include "report/plot_curves.h"
+#include "report/plot_tradeoff.h"
+#include "report/results_table.h"
+#include "sweep/sweep_collect.h"
+#include "sweep/sweep_plan.h"
 
 namespace {
 usc::cli::Registrar reg(26, [](CLI::App& app) {

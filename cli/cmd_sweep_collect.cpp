@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "train/sweep_collect.h"
-#include "train/sweep_plan.h"
+#include "sweep/sweep_collect.h"
+#include "sweep/sweep_plan.h"
 
 namespace {
 struct CollectOpts {

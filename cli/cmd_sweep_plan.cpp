@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "train/sweep_grid.h"
-#include "train/sweep_plan.h"
+#include "sweep/sweep_grid.h"
+#include "sweep/sweep_plan.h"
 
 namespace {
 struct PlanOpts {

@@ -8,9 +8,9 @@
 
 #include "cli/command.h"
 #include "common/error.h"
-#include "train/sweep_item.h"
-#include "train/sweep_plan.h"
-#include "train/sweep_pool.h"
+#include "sweep/sweep_item.h"
+#include "sweep/sweep_plan.h"
+#include "sweep/sweep_pool.h"
 #include "train/trainer.h"
 
 namespace {

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "train/sweep_plan.h"
-#include "train/sweep_status.h"
+#include "sweep/sweep_plan.h"
+#include "sweep/sweep_status.h"
 
 namespace {
 struct StatusOpts {

@@ -6,9 +6,9 @@
 #include "cli/command.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "train/results_table.h"
-#include "train/sweep_collect.h"
-#include "train/sweep_plan.h"
+#include "report/results_table.h"
+#include "sweep/sweep_collect.h"
+#include "sweep/sweep_plan.h"
 
 namespace {
 struct TableOpts {

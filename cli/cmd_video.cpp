@@ -10,8 +10,8 @@
 #include "cli/command.h"
 #include "common/error.h"
 #include "train/stop_signal.h"
-#include "train/video_episode.h"
-#include "train/video_writer.h"
+#include "video/video_episode.h"
+#include "video/video_writer.h"
 
 namespace {
 struct Opts {

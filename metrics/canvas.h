@@ -1,6 +1,6 @@
 #pragma once
 // The cairo pieces every picture shares (scene layouts and cost-map heatmaps in render.h, learning
-// curves in train/plot_curves.h): a white picture, text, a frame mapping data to pixels with its
+// curves in report/plot_curves.h): a white picture, text, a frame mapping data to pixels with its
 // tick labels, and PNG output (bytes, or a file written atomically).
 #include <cairo.h>
 

@@ -1,4 +1,4 @@
-#include "train/agent_colours.h"
+#include "report/agent_colours.h"
 
 #include <map>
 

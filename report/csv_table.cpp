@@ -1,4 +1,4 @@
-#include "train/csv_table.h"
+#include "report/csv_table.h"
 
 #include <cerrno>
 #include <cmath>

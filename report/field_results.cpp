@@ -1,4 +1,4 @@
-#include "train/field_results.h"
+#include "report/field_results.h"
 
 #include <cstring>
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "train/paper_results.h"
+#include "report/paper_results.h"
 
 namespace usc {
 

@@ -1,4 +1,4 @@
-#include "train/paper_results.h"
+#include "report/paper_results.h"
 
 #include <array>
 

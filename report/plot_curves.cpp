@@ -1,4 +1,4 @@
-#include "train/plot_curves.h"
+#include "report/plot_curves.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +8,11 @@
 
 #include "common/error.h"
 #include "metrics/canvas.h"
-#include "train/agent_colours.h"
+#include "report/agent_colours.h"
 #include "train/config/run_config.h"
-#include "train/csv_table.h"
+#include "report/csv_table.h"
 #include "train/run_log.h"
-#include "train/sweep_item.h"
+#include "sweep/sweep_item.h"
 
 namespace usc {
 namespace {

@@ -1,4 +1,4 @@
-#include "train/plot_tradeoff.h"
+#include "report/plot_tradeoff.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "common/error.h"
 #include "common/scenario_file_id.h"
 #include "metrics/canvas.h"
-#include "train/agent_colours.h"
+#include "report/agent_colours.h"
 
 namespace usc {
 namespace {

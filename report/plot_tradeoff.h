@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "train/results_table.h"
+#include "report/results_table.h"
 
 namespace usc {
 

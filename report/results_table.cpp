@@ -1,4 +1,4 @@
-#include "train/results_table.h"
+#include "report/results_table.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <cstdlib>
 
 #include "common/error.h"
-#include "train/csv_table.h"
+#include "report/csv_table.h"
 #include "common/rng.h"
 #include "common/text.h"
-#include "train/field_results.h"
-#include "train/paper_results.h"
+#include "report/field_results.h"
+#include "report/paper_results.h"
 
 namespace usc {
 namespace {

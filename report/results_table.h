@@ -12,7 +12,7 @@ namespace usc {
 
 using CsvRow = std::map<std::string, std::string>;
 
-// Reads a CSV file with a header line into named rows (train/csv_table.h); a row with the wrong
+// Reads a CSV file with a header line into named rows (report/csv_table.h); a row with the wrong
 // number of cells is an error naming file:line.
 std::vector<CsvRow> read_csv_rows(const std::string& path);
 
@@ -20,7 +20,7 @@ struct TableOptions {
   std::string kind = "table1";    // table1 | table2
   std::string format = "md";      // md | csv | latex
   bool paper = false;
-  std::string reference;          // "" | omnisafe: the field's published rows beside ours (train/field_results.h)
+  std::string reference;          // "" | omnisafe: the field's published rows beside ours (report/field_results.h)
   bool ci = false;                // a 95 % bootstrap interval over seeds in every cell of ours
   // Reference points that are not learners (issue 33's oracle): rows of `usc eval --agent oracle --csv`,
   // columns env, episodes, return_mean, return_std, cost_mean, cost_std; one extra column pair per task.

@@ -10,26 +10,36 @@ import os
 import re
 import sys
 
-# Each folder with the folders it may include from (besides itself).
-ENV_CHAIN = ["common", "scenarios", "testbed/hazard", "testbed/core"]
-ENVS = ENV_CHAIN + ["testbed/car", "testbed/mujoco"]
-AGENTS = ["common", "agents/nn", "agents"]
-ALLOWED = {
-    "common": [],
-    "scenarios": ["common"],
-    "testbed/hazard": ["common", "scenarios"],
-    "testbed/core": ["common", "scenarios", "testbed/hazard"],
-    "testbed/car": ENV_CHAIN,
-    "testbed/mujoco": ENV_CHAIN,
-    "testbed": ENVS,
-    "testbed/planning": ENV_CHAIN + ["testbed/car"],
-    "agents/nn": ["common"],
-    "agents": ["common", "agents/nn"],
-    "metrics": ENVS + ["testbed", "testbed/planning"],
-    "train/config": AGENTS,
-    "train": ENVS + ["testbed", "testbed/planning", "metrics", "train/config"] + AGENTS,
-    "cli": ENVS + ["testbed", "testbed/planning", "metrics", "train/config", "train"] + AGENTS,
-}
+# The layers are CMake's link graph, written once in CMakeLists.txt: `usc_library(<name> <folder> DEPS ...)`
+# gives each folder its library and the libraries it links, and `target_link_libraries(usc PRIVATE ...)` the
+# program's (cli/). A folder may include from the folders of every library it links, directly or through others.
+LIBRARY = re.compile(r"^\s*usc_library\(\s*(\w+)\s+(\S+)\s+DEPS([^)]*)\)", re.M)
+PROGRAM = re.compile(r"^\s*target_link_libraries\(\s*usc\s+PRIVATE([^)]*)\)", re.M)
+
+
+def layers_from_cmake(root):
+    """{folder: [folders it may include from]} from the libraries' link graph."""
+    with open(os.path.join(root, "CMakeLists.txt"), encoding="utf-8") as f:
+        text = f.read()
+    folder_of_lib, deps = {}, {}
+    for name, folder, dep_text in LIBRARY.findall(text):
+        folder_of_lib[name] = folder
+        deps[name] = [d for d in dep_text.split() if d.startswith("usc_")]
+    program = PROGRAM.search(text)
+    folder_of_lib["usc"] = "cli"
+    deps["usc"] = [d for d in program.group(1).split() if d.startswith("usc_")] if program else []
+
+    def below(lib, seen):
+        for d in deps.get(lib, []):
+            if d not in seen and d in folder_of_lib:
+                seen.add(d)
+                below(d, seen)
+        return seen
+
+    return {folder_of_lib[lib]: sorted({folder_of_lib[d] for d in below(lib, set())}) for lib in folder_of_lib}
+
+
+ALLOWED = layers_from_cmake(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 # Folders on top of everything: they may include any project header.
 TOP = ("tests", "bench", "fuzz", "python")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')

@@ -1,4 +1,4 @@
-#include "train/sweep_collect.h"
+#include "sweep/sweep_collect.h"
 
 #include <nlohmann/json.hpp>
 
@@ -9,7 +9,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/text.h"
-#include "train/sweep_item.h"
+#include "sweep/sweep_item.h"
 
 namespace usc {
 namespace {

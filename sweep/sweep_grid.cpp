@@ -1,4 +1,4 @@
-#include "train/sweep_grid.h"
+#include "sweep/sweep_grid.h"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "train/sweep_item.h"
+#include "sweep/sweep_item.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "train/sweep_plan.h"
+#include "sweep/sweep_plan.h"
 
 namespace usc {
 

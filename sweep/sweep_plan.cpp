@@ -1,4 +1,4 @@
-#include "train/sweep_plan.h"
+#include "sweep/sweep_plan.h"
 
 #include <filesystem>
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "train/sweep_grid.h"
+#include "sweep/sweep_grid.h"
 
 namespace usc {
 

@@ -1,4 +1,4 @@
-#include "train/sweep_pool.h"
+#include "sweep/sweep_pool.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -14,7 +14,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "train/sweep_item.h"
+#include "sweep/sweep_item.h"
 #include "train/trainer.h"
 
 namespace usc {

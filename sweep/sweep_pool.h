@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "train/sweep_plan.h"
+#include "sweep/sweep_plan.h"
 
 namespace usc {
 

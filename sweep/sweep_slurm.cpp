@@ -1,4 +1,4 @@
-#include "train/sweep_slurm.h"
+#include "sweep/sweep_slurm.h"
 
 #include <sys/stat.h>
 #include <sys/wait.h>

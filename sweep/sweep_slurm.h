@@ -4,7 +4,7 @@
 // is requeued or resubmitted resumes its item from the last good checkpoint.
 #include <string>
 
-#include "train/sweep_plan.h"
+#include "sweep/sweep_plan.h"
 
 namespace usc {
 

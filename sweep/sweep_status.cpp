@@ -1,11 +1,11 @@
-#include "train/sweep_status.h"
+#include "sweep/sweep_status.h"
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 
 #include "common/atomic_file.h"
-#include "train/sweep_item.h"
+#include "sweep/sweep_item.h"
 
 namespace usc {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "train/sweep_plan.h"
+#include "sweep/sweep_plan.h"
 
 namespace usc {
 

@@ -1,5 +1,5 @@
 // The ffmpeg child process (ffmpeg_pipe.h).
-#include "train/ffmpeg_pipe.h"
+#include "video/ffmpeg_pipe.h"
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -1,5 +1,5 @@
 // One episode as video frames (video_episode.h).
-#include "train/video_episode.h"
+#include "video/video_episode.h"
 
 #include <chrono>
 #include <filesystem>
@@ -14,7 +14,7 @@
 #include "train/config/run_config.h"
 #include "train/run_setup.h"
 #include "train/stop_signal.h"
-#include "train/video_overlay.h"
+#include "video/video_overlay.h"
 
 namespace usc {
 namespace {

@@ -1,5 +1,5 @@
 // Overlay maps of the video (video_overlay.h).
-#include "train/video_overlay.h"
+#include "video/video_overlay.h"
 
 #include <cmath>
 #include <limits>

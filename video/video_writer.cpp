@@ -1,5 +1,5 @@
 // Video files and PNG frame folders (video_writer.h).
-#include "train/video_writer.h"
+#include "video/video_writer.h"
 
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "common/error.h"
-#include "train/ffmpeg_pipe.h"
+#include "video/ffmpeg_pipe.h"
 
 namespace fs = std::filesystem;
 

@@ -1,13 +1,13 @@
-// Tests train/plot_curves.{h,cpp}: which runs `usc plot --runs` averages into one curve, and the sweep item's label
-// it groups by (train/sweep_item.h).
+// Tests report/plot_curves.{h,cpp}: which runs `usc plot --runs` averages into one curve, and the sweep item's label
+// it groups by (sweep/sweep_item.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "common/atomic_file.h"
-#include "train/plot_curves.h"
-#include "train/sweep_item.h"
+#include "report/plot_curves.h"
+#include "sweep/sweep_item.h"
 
 namespace usc {
 namespace {

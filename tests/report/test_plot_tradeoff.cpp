@@ -1,4 +1,4 @@
-// Tests train/plot_tradeoff.{h,cpp}: one point per task and agent with seed statistics, the picture.
+// Tests report/plot_tradeoff.{h,cpp}: one point per task and agent with seed statistics, the picture.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,8 +8,8 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "metrics/canvas.h"
-#include "train/agent_colours.h"
-#include "train/plot_tradeoff.h"
+#include "report/agent_colours.h"
+#include "report/plot_tradeoff.h"
 
 namespace usc {
 namespace {

@@ -1,4 +1,4 @@
-// Tests train/results_table.{h,cpp} and train/paper_results.{h,cpp}: seed statistics by hand, the
+// Tests report/results_table.{h,cpp} and report/paper_results.{h,cpp}: seed statistics by hand, the
 // marking of the best cells, the paper's figures beside ours, the CSV reader's errors.
 #include <gtest/gtest.h>
 
@@ -6,10 +6,10 @@
 #include <fstream>
 
 #include "common/error.h"
-#include "train/field_results.h"
-#include "train/paper_results.h"
-#include "train/results_table.h"
-#include "train/sweep_status.h"
+#include "report/field_results.h"
+#include "report/paper_results.h"
+#include "report/results_table.h"
+#include "sweep/sweep_status.h"
 
 namespace usc {
 namespace {

@@ -1,4 +1,4 @@
-// Tests train/sweep_grid.{h,cpp} and train/sweep_plan.{h,cpp}: grid files, their errors, the
+// Tests sweep/sweep_grid.{h,cpp} and sweep/sweep_plan.{h,cpp}: grid files, their errors, the
 // expansion order and the stable item ids.
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <string>
 
 #include "common/error.h"
-#include "train/sweep_grid.h"
-#include "train/sweep_plan.h"
+#include "sweep/sweep_grid.h"
+#include "sweep/sweep_plan.h"
 
 namespace usc {
 namespace {

@@ -1,4 +1,4 @@
-// One episode as video frames (train/video_episode.h, train/video_overlay.h): steps + 1 frames,
+// One episode as video frames (video/video_episode.h, video/video_overlay.h): steps + 1 frames,
 // each drawn from the env's state after its step (an independent env stepped with the same actions
 // gives the same pictures, moving gremlins and hazards included); the flash marks exactly the
 // costly steps; the truth overlay is the exact cost map of each frame; the critic overlay is the
@@ -19,7 +19,7 @@
 #include "train/config/run_config.h"
 #include "train/run_costmap.h"
 #include "train/run_setup.h"
-#include "train/video_episode.h"
+#include "video/video_episode.h"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-// Video output (train/video_writer.h, train/ffmpeg_pipe.h): --out parsing and the size and fps
+// Video output (video/video_writer.h, video/ffmpeg_pipe.h): --out parsing and the size and fps
 // rules; PNG frame folders appear complete or not at all; an MP4 from ffmpeg that ffprobe reads
 // back with the frame count, size, codec and pixel format (GIF: tests/cli/test_video.cpp); a
 // failed or abandoned video leaves no file and no temporary behind.
@@ -11,8 +11,8 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "metrics/render.h"
-#include "train/ffmpeg_pipe.h"
-#include "train/video_writer.h"
+#include "video/ffmpeg_pipe.h"
+#include "video/video_writer.h"
 
 namespace fs = std::filesystem;
 
