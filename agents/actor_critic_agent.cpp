@@ -169,12 +169,14 @@ void ActorCriticAgent::store(const float* obs, const float* action, float reward
   lagrange_.env_step();
 }
 
-void ActorCriticAgent::sample_critic_inputs(std::vector<int>& idx, Batch& batch, Eigen::MatrixXf& inputs) {
+void ActorCriticAgent::sample_critic_inputs(std::vector<int>& idx, Batch& /*batch*/, Eigen::MatrixXf& inputs) {
   for (auto& i : idx) i = static_cast<int>(rng_.below(static_cast<uint64_t>(replay_.size())));
-  replay_.gather(idx.data(), static_cast<int>(idx.size()), batch);
-  normalise_obs(batch.obs);
-  inputs.topRows(cfg_.obs_dim) = batch.obs;
-  inputs.bottomRows(cfg_.act_dim) = batch.act;
+  // Only [s; a], straight from the replay's columns (a Batch gather would copy next_obs, reward, cost too).
+  for (size_t k = 0; k < idx.size(); ++k) {
+    inputs.col(static_cast<Eigen::Index>(k)).head(cfg_.obs_dim) = replay_.obs.col(idx[k]);
+    inputs.col(static_cast<Eigen::Index>(k)).tail(cfg_.act_dim) = replay_.act.col(idx[k]);
+  }
+  normalise_obs(inputs.topRows(cfg_.obs_dim));
 }
 
 void ActorCriticAgent::critic_input(MlpWork& w, const Eigen::MatrixXf& S, const Eigen::MatrixXf& A) {

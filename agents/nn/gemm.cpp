@@ -172,7 +172,46 @@ void gemm(Epilogue e, int m, int n, int k, const float* a, long lda, const float
   gemm_eigen(e, m, n, k, a, lda, b, b_row, b_col, c, ldc, x);
 }
 
+#if defined(__AVX512F__)
+namespace {
+// One tile of up to 16 x 16: out[j + i ld_out] = in[i + j ld_in] for i < nr, j < nc, in registers
+// (4 rounds of shuffles); missing rows and columns are masked off.
+inline void transpose_tile16(int nr, int nc, const float* in, long ld_in, float* out, long ld_out) {
+  const auto mr = static_cast<__mmask16>((1u << nr) - 1u), mc = static_cast<__mmask16>((1u << nc) - 1u);
+  __m512 r[16], t[16];
+  for (int c = 0; c < 16; ++c) r[c] = c < nc ? _mm512_maskz_loadu_ps(mr, in + c * ld_in) : _mm512_setzero_ps();
+  for (int c = 0; c < 16; c += 2) {
+    t[c] = _mm512_unpacklo_ps(r[c], r[c + 1]);
+    t[c + 1] = _mm512_unpackhi_ps(r[c], r[c + 1]);
+  }
+  for (int c = 0; c < 16; c += 4) {
+    r[c] = _mm512_shuffle_ps(t[c], t[c + 2], _MM_SHUFFLE(1, 0, 1, 0));
+    r[c + 1] = _mm512_shuffle_ps(t[c], t[c + 2], _MM_SHUFFLE(3, 2, 3, 2));
+    r[c + 2] = _mm512_shuffle_ps(t[c + 1], t[c + 3], _MM_SHUFFLE(1, 0, 1, 0));
+    r[c + 3] = _mm512_shuffle_ps(t[c + 1], t[c + 3], _MM_SHUFFLE(3, 2, 3, 2));
+  }
+  for (int h = 0; h < 16; h += 8)
+    for (int c = 0; c < 4; ++c) {
+      t[h + c] = _mm512_shuffle_f32x4(r[h + c], r[h + c + 4], 0x88);
+      t[h + c + 4] = _mm512_shuffle_f32x4(r[h + c], r[h + c + 4], 0xdd);
+    }
+  for (int c = 0; c < 8; ++c) {
+    r[c] = _mm512_shuffle_f32x4(t[c], t[c + 8], 0x88);
+    r[c + 8] = _mm512_shuffle_f32x4(t[c], t[c + 8], 0xdd);
+  }
+  for (int i = 0; i < nr; ++i) _mm512_mask_storeu_ps(out + i * ld_out, mc, r[i]);
+}
+}  // namespace
+#endif
+
 void transpose_into(int rows, int cols, const float* in, long ld_in, float* out, long ld_out) {
+#if defined(__AVX512F__)
+  for (int j0 = 0; j0 < cols; j0 += 16)
+    for (int i0 = 0; i0 < rows; i0 += 16)
+      transpose_tile16(std::min(16, rows - i0), std::min(16, cols - j0), in + i0 + j0 * ld_in, ld_in,
+                       out + j0 + i0 * ld_out, ld_out);
+  return;
+#endif
   constexpr int T = 32;
   for (int j0 = 0; j0 < cols; j0 += T)
     for (int i0 = 0; i0 < rows; i0 += T) {
