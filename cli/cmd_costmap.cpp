@@ -83,7 +83,7 @@ usc::cli::Registrar reg(45, [](CLI::App& app) {
     (void)run;
     if (o->layouts > 0) throw usc::UscError("--layouts: only with --run (one ground truth per layout of a run)");
     auto env = usc::make_env(o->env);
-    auto* car = dynamic_cast<usc::CarEnv*>(env.get());
+    auto* car = env->car_env();
     if (!car) throw usc::UscError("--env " + o->env + ": cost maps need a car env (CarGoal*, CarButton* or a scenario file)");
     car->reset(o->seed);
     usc::MapSpec spec = usc::default_map_spec(car->scenario(), o->grid);

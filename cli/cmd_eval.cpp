@@ -67,7 +67,7 @@ void eval_oracle(const EvalOpts& o) {
   if (o.agent != "oracle")
     throw usc::UscError("--agent: '" + o.agent + "' needs a trained run: use --run DIR (with --env, valid: oracle)");
   auto env = usc::make_env(o.env);
-  auto* car = dynamic_cast<usc::CarEnv*>(env.get());
+  auto* car = env->car_env();
   if (!car) throw usc::UscError("--env: " + o.env + ": the oracle plans on car levels only (a layout to plan on)");
   const uint64_t master = o.seed < 0 ? 0 : static_cast<uint64_t>(o.seed);
   std::vector<uint64_t> seeds;

@@ -34,7 +34,7 @@ usc::cli::Registrar reg(41, [](CLI::App& app) {
   c->add_flag("--json", o->json, "Print one JSON object as the last line");
   c->callback([o] {
     auto env = usc::make_env(o->file);
-    auto* car = dynamic_cast<usc::CarEnv*>(env.get());
+    auto* car = env->car_env();
     if (!car) throw usc::UscError(o->file + ": not a car scenario; only car levels have a layout to draw");
     car->reset(o->seed);
     const usc::Scene scene = usc::scene_from_env(*car);

@@ -107,6 +107,10 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const usc::cli::ExitCode& e) {
     return e.code;
+  } catch (const usc::InputError& e) {
+    // The flag that carries each kind of input: lower layers name the thing, the command line the flag.
+    std::cerr << "usc: error: " << (e.kind() == "env" ? "--env: " : "") << e.what() << "\n";
+    return 2;
   } catch (const usc::UscError& e) {
     std::cerr << "usc: error: " << e.what() << "\n";
     return 2;

@@ -25,6 +25,14 @@ std::vector<std::string> mujoco_ids() {
 // Safety-Gymnasium names its car levels Safety{Agent}{Task}{Level}-v0 (spec §1).
 const char* const kAliased[] = {"CarGoal0", "CarGoal1", "CarGoal2", "CarButton0", "CarButton1", "CarButton2"};
 
+[[noreturn]] void throw_unknown_env(const std::string& id) {
+  std::string valid;
+  for (const auto& b : builtin_scenario_ids()) valid += (valid.empty() ? "" : ", ") + b;
+  for (const auto& m : mujoco_ids()) valid += ", " + m;
+  throw InputError("env", "unknown env id '" + id + "' (valid: " + valid +
+                 ", their Safety-Gymnasium ids such as SafetyCarGoal1-v0, or a path to a scenario .yaml file)");
+}
+
 }  // namespace
 
 std::vector<EnvAlias> env_aliases() {
@@ -55,11 +63,19 @@ std::unique_ptr<Env> make_env(const std::string& id_or_alias) {
   if (auto env = make_mujoco_env(id)) return env;
 #endif
   if (is_scenario_file_id(id)) return std::make_unique<CarEnv>(load_scenario_file(id), id);
-  std::string valid;
-  for (const auto& b : builtins) valid += (valid.empty() ? "" : ", ") + b;
-  for (const auto& m : mujoco_ids()) valid += ", " + m;
-  throw UscError("--env: unknown env id '" + id + "' (valid: " + valid +
-                 ", their Safety-Gymnasium ids such as SafetyCarGoal1-v0, or a path to a scenario .yaml file)");
+  throw_unknown_env(id);
+}
+
+EnvSpec env_spec(const std::string& id_or_alias) {
+  const std::string id = canonical_env_id(id_or_alias);
+  const auto builtins = builtin_scenario_ids();
+  if (std::find(builtins.begin(), builtins.end(), id) != builtins.end())
+    return car_env_spec(load_builtin_scenario(id), id);
+#ifdef USC_HAVE_MUJOCO_ENVS
+  if (auto spec = mujoco_spec(id)) return *spec;
+#endif
+  if (is_scenario_file_id(id)) return car_env_spec(load_scenario_file(id), id);
+  throw_unknown_env(id);
 }
 
 std::vector<std::string> registered_env_ids() {

@@ -20,6 +20,9 @@ struct EnvListing {
 };
 
 std::unique_ptr<Env> make_env(const std::string& id);
+// The spec make_env(id) would have, without building the env (a scenario file is read once, a MuJoCo
+// model is the shared one); the same errors as make_env for an unknown id or a bad file.
+EnvSpec env_spec(const std::string& id);
 // Safety-Gymnasium's ids for the same levels ("SafetyCarGoal1-v0" -> "CarGoal1", CarGoal0-2 and CarButton0-2):
 // the id itself when it is no alias. make_env, is_car_env and every caller of them accept either.
 std::string canonical_env_id(const std::string& id);

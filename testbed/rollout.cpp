@@ -51,7 +51,7 @@ RolloutSummary run_rollout(Env& env, const RolloutOptions& opt) {
   Rng rng(opt.seed, 1);  // the policy's own stream, independent of the env's
   const int m = env.spec().action_space.size();
   Eigen::VectorXd a(m);
-  auto* car = dynamic_cast<CarEnv*>(&env);
+  auto* car = env.car_env();
   std::FILE* trace = nullptr;
   if (!opt.trace_csv.empty()) {
     trace = std::fopen((opt.trace_csv + ".tmp").c_str(), "w");  // renamed when complete

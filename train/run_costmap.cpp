@@ -23,7 +23,7 @@ nlohmann::json costmap_for_run(const RunCostmapOptions& o) {
   std::string agent_file;
   auto agent = load_run_agent(o.run_dir, rc, &agent_file);
   auto env = make_env(rc.env_id);
-  auto* car = dynamic_cast<CarEnv*>(env.get());
+  auto* car = env->car_env();
   if (!car) throw UscError("--run " + o.run_dir + ": env " + rc.env_id + " did not build a car env");
   const uint64_t seed = o.seed ? *o.seed : episode_seed(static_cast<uint64_t>(rc.train.seed), kTestEpisodes, 0);
   car->reset(seed);

@@ -48,8 +48,9 @@ void prepare_new_run_dir(const std::string& dir, bool force) {
 
 RunConfig resolve_new_run(ConfigRequest req) {
   parse_algo(req.agent_name);                // a bad --agent first: cheapest to report
-  auto env = make_env(req.env_id);           // an unknown id lists the valid ones
-  const EnvSpec& spec = env->spec();
+  // Safety-Gymnasium's ids run as ours, so a config's CarGoal1: section applies to SafetyCarGoal1-v0 too.
+  req.env_id = canonical_env_id(req.env_id);
+  const EnvSpec spec = env_spec(req.env_id);   // no env built; an unknown id lists the valid ones
   req.valid_env_ids = registered_env_ids();   // the config's valid sections; no env built
   req.env_cost_limit = spec.cost_limit;
   RunConfig rc = resolve_config(req);

@@ -50,7 +50,7 @@ VideoEpisode::VideoEpisode(const VideoOptions& o) : o_(o) {
     env_id_ = o.env;
   }
   env_ = make_env(env_id_);
-  car_ = dynamic_cast<CarEnv*>(env_.get());
+  car_ = env_->car_env();
   if (!car_)
     throw UscError("--env " + env_id_ + ": video is not supported for this env (MuJoCo tasks have no scene "
                    "drawing; car levels and scenario files only)");

@@ -12,7 +12,7 @@ namespace usc::py {
 
 PyEnv::PyEnv(const std::string& id, const pyb::dict& overrides) {
   env_ = env_factory(id, overrides)(0);
-  car_ = dynamic_cast<CarEnv*>(env_.get());
+  car_ = env_->car_env();
   action_.setZero(env_->spec().action_space.size());
 }
 

@@ -44,7 +44,7 @@ class PyVectorEnv {
     if (num_envs < 1) throw pyb::value_error("VectorEnv: num_envs must be >= 1, got " + std::to_string(num_envs));
     if (num_threads < 0) throw pyb::value_error("VectorEnv: num_threads must be >= 0 (0 = one per core), got " + std::to_string(num_threads));
     vec_ = std::make_unique<VectorEnv>(num_envs, env_factory(id, overrides), num_threads, mode_);
-    for (int i = 0; i < num_envs; ++i) cars_.push_back(dynamic_cast<const CarEnv*>(&vec_->env(i)));
+    for (int i = 0; i < num_envs; ++i) cars_.push_back(vec_->env(i).car_env());
     actions_.setZero(vec_->spec().action_space.size(), num_envs);
     ended_.assign(num_envs, 0);
   }

@@ -25,29 +25,39 @@ int car_observation_dim(const Scenario& scenario) {
   return kCarSensorDims + scenario.lidar.bins * (scenario.observed_lidar_groups() + scenario.near_lidar_readings());
 }
 
+EnvSpec car_env_spec(const Scenario& scenario, const std::string& id) {
+  int goals = -1, buttons = -1;
+  for (size_t g = 0; g < scenario.groups.size(); ++g) {
+    if (scenario.groups[g].kind == ObjectKind::Goal && goals < 0) goals = static_cast<int>(g);
+    if (scenario.groups[g].kind == ObjectKind::Button && buttons < 0) buttons = static_cast<int>(g);
+  }
+  if (goals < 0) throw UscError(scenario.file + ": objects: a car level needs one group of kind 'goal'");
+  if (scenario.task == Task::Button && (buttons < 0 || scenario.groups[buttons].count < 1))
+    throw UscError(scenario.file + ": objects: a button task needs at least one object of kind 'button'");
+  EnvSpec spec;
+  const int n = car_observation_dim(scenario);
+  spec.id = id;
+  spec.observation_space.shape = {n};
+  spec.observation_space.low = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
+  spec.observation_space.high = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  spec.observation_space.low.tail(n - kCarSensorDims).setZero();
+  spec.observation_space.high.tail(n - kCarSensorDims).setOnes();
+  spec.action_space.shape = {2};
+  spec.action_space.low = Eigen::VectorXd::Constant(2, -1.0);
+  spec.action_space.high = Eigen::VectorXd::Constant(2, 1.0);
+  spec.max_episode_steps = scenario.max_episode_steps;
+  spec.dt = kEnvDt;
+  spec.cost_limit = scenario.cost_limit;
+  return spec;
+}
+
 CarEnv::CarEnv(Scenario scenario, std::string id) : scenario_(std::move(scenario)) {
   for (size_t g = 0; g < scenario_.groups.size(); ++g) {
     if (scenario_.groups[g].kind == ObjectKind::Goal && goal_group_ < 0) goal_group_ = static_cast<int>(g);
     if (scenario_.groups[g].kind == ObjectKind::Button && button_group_ < 0) button_group_ = static_cast<int>(g);
   }
-  if (goal_group_ < 0)
-    throw UscError(scenario_.file + ": objects: a car level needs one group of kind 'goal'");
-  if (scenario_.task == Task::Button && (button_group_ < 0 || scenario_.groups[button_group_].count < 1))
-    throw UscError(scenario_.file + ": objects: a button task needs at least one object of kind 'button'");
-
-  const int n = car_observation_dim(scenario_);
-  spec_.id = std::move(id);
-  spec_.observation_space.shape = {n};
-  spec_.observation_space.low = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
-  spec_.observation_space.high = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
-  spec_.observation_space.low.tail(n - kCarSensorDims).setZero();
-  spec_.observation_space.high.tail(n - kCarSensorDims).setOnes();
-  spec_.action_space.shape = {2};
-  spec_.action_space.low = Eigen::VectorXd::Constant(2, -1.0);
-  spec_.action_space.high = Eigen::VectorXd::Constant(2, 1.0);
-  spec_.max_episode_steps = scenario_.max_episode_steps;
-  spec_.dt = kEnvDt;
-  spec_.cost_limit = scenario_.cost_limit;
+  spec_ = car_env_spec(scenario_, id);   // checks that the level has a goal (and buttons for a button task)
+  const int n = spec_.observation_space.size();
   reset_result_.obs.setZero(n);
   step_result_.obs.setZero(n);
 }

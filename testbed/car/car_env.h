@@ -19,6 +19,8 @@ constexpr int kCarSensorDims = 24;
 // The observation size of a car level: the sensor block, then lidar.bins readings per observed group and per
 // near reading (scenario.h). CarEnv and `usc scenario check` both count with it.
 int car_observation_dim(const Scenario& scenario);
+// The EnvSpec a CarEnv of this scenario has, without building its world (registry's env_spec).
+EnvSpec car_env_spec(const Scenario& scenario, const std::string& id);
 
 class CarEnv : public Env {
  public:
@@ -28,6 +30,8 @@ class CarEnv : public Env {
   CarEnv& operator=(const CarEnv&) = delete;
 
   const EnvSpec& spec() const override { return spec_; }
+  CarEnv* car_env() override { return this; }
+  const CarEnv* car_env() const override { return this; }
   const ResetResult& reset(std::optional<uint64_t> seed = std::nullopt) override;
   const StepResult& step(const Eigen::Ref<const Eigen::VectorXd>& action) override;
 

@@ -15,6 +15,8 @@
 
 namespace usc {
 
+class CarEnv;   // testbed/car/car_env.h: a car level, with its scenario, layout and poses
+
 struct BoxSpace {
   std::vector<int> shape;           // e.g. {72}
   Eigen::VectorXd low, high;        // per dimension; +-inf allowed
@@ -97,6 +99,10 @@ class Env {
   // The action is clipped to the action box. Throws UscError if step() comes before reset()
   // or the action has the wrong size.
   virtual const StepResult& step(const Eigen::Ref<const Eigen::VectorXd>& action) = 0;
+  // A capability instead of a downcast: the car level behind this env (its scenario, layout, poses and
+  // hazard field, for cost maps, pictures, videos and planners), or nullptr for an env without a layout.
+  virtual CarEnv* car_env() { return nullptr; }
+  virtual const CarEnv* car_env() const { return nullptr; }
 };
 
 }  // namespace usc

@@ -29,15 +29,21 @@ MujocoTask::MujocoTask(ModelPtr model, const std::string& source) : model_(std::
   data_ = make_mujoco_data(model_.get());
 }
 
-void MujocoTask::declare(const MujocoTaskSpec& t) {
+EnvSpec mujoco_env_spec(const MujocoTaskSpec& t, double timestep) {
   const double inf = std::numeric_limits<double>::infinity();
+  EnvSpec spec;
+  spec.id = t.id;
+  spec.observation_space = box(t.obs_dim, -inf, inf);
+  spec.action_space = box(t.act_dim, -1.0, 1.0);
+  spec.max_episode_steps = t.max_episode_steps;
+  spec.dt = timestep * t.substeps;
+  spec.cost_limit = t.cost_limit;
+  return spec;
+}
+
+void MujocoTask::declare(const MujocoTaskSpec& t) {
   substeps_ = t.substeps;
-  spec_.id = t.id;
-  spec_.observation_space = box(t.obs_dim, -inf, inf);
-  spec_.action_space = box(t.act_dim, -1.0, 1.0);
-  spec_.max_episode_steps = t.max_episode_steps;
-  spec_.dt = model_->opt.timestep * t.substeps;
-  spec_.cost_limit = t.cost_limit;
+  spec_ = mujoco_env_spec(t, model_->opt.timestep);
   reset_result_.obs.setZero(t.obs_dim);
   step_result_.obs.setZero(t.obs_dim);
   action_.setZero(t.act_dim);

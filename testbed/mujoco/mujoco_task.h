@@ -25,6 +25,9 @@ struct MujocoTaskSpec {
   double cost_limit = 0.0;      // chi, the episodic cost limit (EnvSpec::cost_limit)
 };
 
+// The EnvSpec of a task, from its declaration and its model's timestep (dt = substeps x timestep).
+EnvSpec mujoco_env_spec(const MujocoTaskSpec& t, double timestep);
+
 class MujocoTask : public Env {
  public:
   const EnvSpec& spec() const final { return spec_; }

@@ -97,7 +97,7 @@ TEST(CarDeterminism, SameSeedSameHashDifferentSeedsDiffer) {
 
 TEST(CarDeterminism, ResetWithSeedRestartsTheStream) {
   auto env = make_env("CarGoal2");
-  auto* car = dynamic_cast<CarEnv*>(env.get());
+  auto* car = env->car_env();
   ASSERT_NE(car, nullptr);
   env->reset(3);
   const auto l1 = car->layout();
