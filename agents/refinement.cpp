@@ -39,20 +39,23 @@ void Refiner::prepare(const Mlp& q, const AgentConfig& cfg, int batch) {
   kappa_ = cfg.usc_kappa;
   backtracks_ = cfg.usc_refine_backtracks;
   steps_ = cfg.usc_refine_steps;
+  const int n = std::max(1, n_);
   q.prepare(pool_, batch);
   const int trust_cols = cfg.usc_refine_pool == "replay" ? usc_pool_size(cfg) : batch;
-  q.prepare(trust_, trust_cols);
+  q.prepare(st_, std::max(0, n_) + trust_cols);
   q_prev_t_.setZero(trust_cols);
-  q.prepare(sub_, std::max(1, n_));
+  q.prepare(sub_, n);
   q_prev_.setZero(batch);
-  y_.setZero(std::max(1, n_));
+  y_.setZero(n);
   theta_prev_.setZero(q.num_params());
-  z_.setZero(q.in_dim(), batch);
-  zu_.setZero(q.in_dim(), std::max(1, n_));
-  dots_.setZero(std::max(1, n_), batch);
-  znorm_.setZero(batch);
+  zc_.setZero(q.in_dim(), batch);
+  zu_.setZero(q.in_dim(), n);
+  dots_.setZero(n, batch);
+  znorm_c_.setZero(batch);
+  znorm_u_.setZero(n);
   order_.resize(batch);
   top_.reserve(n_);
+  cand_.reserve(batch);
   confident_.assign(batch, 0);
   med_.resize(batch);
   nn_d_.resize(k_);
@@ -75,15 +78,17 @@ void Refiner::run_replay(Mlp& q, Adam& opt, const ConstMatRef& K_inputs, const C
   q.unit_upstream(pool_);
   inf_.query(q, kw_, pool_, static_cast<int>(X.cols()), u_);
   if (n_ <= 0) { stats.refined = 0; return; }
-  q_prev_ = pool_.output().row(0);   // the forward above: Q_prev of the pool
+  q_prev_ = pool_.output().row(0);     // the forwards above: Q_prev of the pool
+  q_prev_t_ = kw_.output().row(0);     // and of the trust set
   // The trust region holds the critic on the penalty sub-batch (i.i.d. training samples): a pass over
   // the whole pool per backtracking step would cost more than the update itself.
   refine(q, opt, X, u_, K_inputs, obs_stats, stats);
 }
 
 double Refiner::mean_deviation(const Mlp& q) {
-  q.forward(trust_);   // its input is the trust set since refine() set it
-  return static_cast<double>((trust_.output().row(0) - q_prev_t_).squaredNorm()) / trust_.cols;
+  q.forward(st_);   // its input is [refined samples | trust set] since refine() set it
+  const int t = static_cast<int>(q_prev_t_.size());
+  return static_cast<double>((st_.output().row(0).tail(t) - q_prev_t_).squaredNorm()) / t;
 }
 
 void Refiner::run(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf& u,
@@ -92,20 +97,14 @@ void Refiner::run(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf
   pool_.input() = X;
   q.forward(pool_);
   q_prev_ = pool_.output().row(0);
+  q_prev_t_ = q_prev_;   // the batch pool is its own trust set
   refine(q, opt, X, u, X, obs_stats, stats);
 }
 
 void Refiner::refine(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf& u, const ConstMatRef& T,
                      const RunningStats& obs_stats, UpdateStats& stats) {
-  const int B = static_cast<int>(X.cols());
+  const int B = static_cast<int>(X.cols()), Tn = static_cast<int>(T.cols());
   theta_prev_ = q.params();
-  trust_.input() = T;
-  if (T.data() == X.data() && T.cols() == X.cols()) {
-    q_prev_t_ = q_prev_;   // the batch pool is its own trust set: Q_prev is already known
-  } else {
-    q.forward(trust_);
-    q_prev_t_ = trust_.output().row(0);
-  }
 
   // Top-n by u (ties by index, deterministic) and the confident set below the median.
   std::iota(order_.begin(), order_.end(), 0);
@@ -117,36 +116,46 @@ void Refiner::refine(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::Vecto
   const float median = med_[(B - 1) / 2];
   for (int i = 0; i < B; ++i) confident_[i] = u(i) <= median;
   for (int i : top_) confident_[i] = 0;
+  cand_.clear();
+  for (int i = 0; i < B; ++i)
+    if (confident_[i]) cand_.push_back(i);   // in index order: ties in distance go to the lower index
+  const int nc = static_cast<int>(cand_.size());
 
-  // Standardised joint space.
+  // Standardised joint space, for the refined samples and the confident candidates only.
   for (int r = 0; r < obs_dim_; ++r) {
     mean_f_(r) = static_cast<float>(obs_stats.n > 0 ? obs_stats.mean(r) : 0.0);
     inv_std_f_(r) = static_cast<float>(1.0 / obs_stats.std(r));
   }
-  z_ = X;
-  z_.topRows(obs_dim_) = ((X.topRows(obs_dim_).colwise() - mean_f_).array().colwise() * inv_std_f_.array()).matrix();
-  for (int a = 0; a < n_; ++a) zu_.col(a) = z_.col(top_[a]);
-  dots_.noalias() = zu_.transpose() * z_;
-  znorm_ = z_.colwise().squaredNorm().transpose();
+  const int act_rows = static_cast<int>(X.rows()) - obs_dim_;
+  auto standardise = [&](int j, Eigen::MatrixXf& z, int c) {
+    z.col(c).head(obs_dim_) = ((X.col(j).head(obs_dim_) - mean_f_).array() * inv_std_f_.array()).matrix();
+    z.col(c).tail(act_rows) = X.col(j).tail(act_rows);
+  };
+  for (int a = 0; a < n_; ++a) standardise(top_[a], zu_, a);
+  for (int c = 0; c < nc; ++c) standardise(cand_[c], zc_, c);
+  const auto zc = zc_.leftCols(nc);
+  const auto dots = dots_.leftCols(nc);
+  dots_.leftCols(nc).noalias() = zu_.transpose() * zc;
+  znorm_u_ = zu_.colwise().squaredNorm().transpose();
+  znorm_c_.head(nc) = zc.colwise().squaredNorm().transpose();
 
   // Targets from the k nearest confident neighbours, inverse-distance weighted.
   double gap_before = 0.0;
   for (int a = 0; a < n_; ++a) {
     const int i = top_[a];
     int found = 0;
-    for (int j = 0; j < B; ++j) {
-      if (!confident_[j]) continue;
-      const float d2 = std::max(0.0f, znorm_(i) + znorm_(j) - 2.0f * dots_(a, j));
+    for (int c = 0; c < nc; ++c) {
+      const float d2 = std::max(0.0f, znorm_u_(a) + znorm_c_(c) - 2.0f * dots(a, c));
       if (found < k_) {
         int p = found++;
         while (p > 0 && nn_d_[p - 1] > d2) { nn_d_[p] = nn_d_[p - 1]; nn_i_[p] = nn_i_[p - 1]; --p; }
         nn_d_[p] = d2;
-        nn_i_[p] = j;
+        nn_i_[p] = cand_[c];
       } else if (d2 < nn_d_[k_ - 1]) {
         int p = k_ - 1;
         while (p > 0 && nn_d_[p - 1] > d2) { nn_d_[p] = nn_d_[p - 1]; nn_i_[p] = nn_i_[p - 1]; --p; }
         nn_d_[p] = d2;
-        nn_i_[p] = j;
+        nn_i_[p] = cand_[c];
       }
     }
     if (found == 0) { y_(a) = q_prev_(i); continue; }
@@ -160,11 +169,25 @@ void Refiner::refine(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::Vecto
     gap_before += std::abs(y_(a) - q_prev_(i));
   }
 
-  for (int a = 0; a < n_; ++a) sub_.input().col(a) = X.col(top_[a]);
+  // Step 0 on the refined samples alone; the later ones (trust term on) and the bound in one pass over
+  // [refined samples | trust set].
+  for (int a = 0; a < n_; ++a) {
+    sub_.input().col(a) = X.col(top_[a]);
+    st_.input().col(a) = X.col(top_[a]);
+  }
+  st_.input().rightCols(Tn) = T;
+  const bool trust = beta_ > 0.0;
   for (int step = 0; step < steps_; ++step) {
     q.zero_grads();
-    const bool trust = step > 0 && beta_ > 0.0;   // its gradient is zero at theta_prev
-    refinement_loss(q, sub_, y_, trust ? &trust_ : nullptr, &q_prev_t_, beta_, true);
+    if (step == 0 || !trust) {   // the trust term's gradient is zero at theta_prev
+      refinement_loss(q, sub_, y_, nullptr, nullptr, 0.0, true);
+    } else {
+      q.forward(st_);
+      const auto out = st_.output().row(0);
+      st_.output_grad().row(0).head(n_) = (out.head(n_) - y_) * (2.0f / n_);
+      st_.output_grad().row(0).tail(Tn) = (out.tail(Tn) - q_prev_t_) * static_cast<float>(2.0 * beta_ / Tn);
+      q.backward(st_, false);
+    }
     opt.step(q.params(), q.grads());
   }
 
@@ -184,18 +207,20 @@ void Refiner::refine(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::Vecto
     dev = mean_deviation(q);
     ++halvings;
   }
+  double gap_after = 0.0;
   if (dev > rho) {   // no admissible step: keep the previous critic
     q.params() = theta_prev_;
     dev = 0.0;
     stats.refined = 0;
+    for (int a = 0; a < n_; ++a) gap_after += std::abs(q_prev_(top_[a]) - y_(a));
   } else {
-    stats.refined = n_;
+    stats.refined = n_;   // the last pass above ran on the kept parameters
+    gap_after = static_cast<double>((st_.output().row(0).head(n_) - y_).cwiseAbs().sum());
   }
-  q.forward(sub_);
   stats.refine_halvings = halvings;
   stats.refine_deviation = dev;
   stats.refine_gap_before = gap_before / n_;
-  stats.refine_gap_after = static_cast<double>((sub_.output().row(0) - y_).cwiseAbs().sum()) / n_;
+  stats.refine_gap_after = gap_after / n_;
 }
 
 }  // namespace usc

@@ -48,22 +48,24 @@ class Refiner {
   const std::vector<int>& refined() const { return top_; }
 
  private:
-  // Refines X (u given, q_prev_ = Q over X set) under a trust region over the set T.
+  // Refines X (u given; q_prev_ = Q over X and q_prev_t_ = Q over T set by the caller) under a trust
+  // region over the set T.
   void refine(Mlp& q, Adam& opt, const ConstMatRef& X, const Eigen::VectorXf& u, const ConstMatRef& T,
               const RunningStats& obs_stats, UpdateStats& stats);
-  double mean_deviation(const Mlp& q);   // mean over the trust set of (Q - Q_prev)^2
+  double mean_deviation(const Mlp& q);   // forward of st_; mean over the trust set of (Q - Q_prev)^2
   int obs_dim_ = 0, n_ = 16, k_ = 5, backtracks_ = 5, steps_ = 1;
   double beta_ = 1.0, rho_ = 1e-3, rho_used_ = 0.0, kappa_ = 0.1;
   bool rho_relative_ = false;
   GramInfluence inf_;
   MlpWork kw_;
   Eigen::VectorXf u_;
-  MlpWork pool_, sub_, trust_;
+  MlpWork pool_, sub_;
+  MlpWork st_;   // one pass over [the n refined samples | the trust set]: the later steps and the bound
   Eigen::RowVectorXf q_prev_, q_prev_t_, y_;
   Eigen::VectorXf theta_prev_;
-  Eigen::MatrixXf z_, zu_, dots_;
-  Eigen::VectorXf znorm_;
-  std::vector<int> order_, top_;
+  Eigen::MatrixXf zc_, zu_, dots_;   // standardised confident candidates and refined samples; their dots
+  Eigen::VectorXf znorm_c_, znorm_u_;
+  std::vector<int> order_, top_, cand_;
   std::vector<char> confident_;
   std::vector<float> nn_d_, med_;
   Eigen::VectorXf mean_f_, inv_std_f_;
