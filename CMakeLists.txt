@@ -23,6 +23,8 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(USC_NATIVE)
   add_compile_options(-march=native)
+  # An outside project that links the installed libraries compiles their headers (Eigen's alignment) alike.
+  set(USC_EXPORTED_OPTIONS -march=native)
   # The CPU that -march=native resolves to (GCC's name): float code differs between CPUs of one instruction set
   # (tuning picks other vector code), so the golden hashes and the float fixtures are kept per CPU name.
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
@@ -59,15 +61,23 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 function(usc_library name dir)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  # Headers: the source tree while building; after `cmake --install`, <prefix>/include/usc (the folders as in
+  # the tree, so "common/error.h" resolves) and <prefix>/include (for the public "usc/usc.h").
+  set(incs $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:include/usc> $<INSTALL_INTERFACE:include>)
   if(srcs)
     add_library(${name} STATIC ${srcs})
-    target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(${name} PUBLIC ${incs})
     target_link_libraries(${name} PUBLIC ${ARG_DEPS})
   else()
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(${name} INTERFACE ${incs})
     target_link_libraries(${name} INTERFACE ${ARG_DEPS})
   endif()
+  file(GLOB hdrs ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h)
+  install(FILES ${hdrs} DESTINATION include/usc/${dir} COMPONENT dev)
+  install(TARGETS ${name} EXPORT usc-targets ARCHIVE DESTINATION lib/usc COMPONENT dev)
+  set_property(GLOBAL APPEND PROPERTY USC_LIBRARIES ${name})
 endfunction()
 
 # Folders are layers (docs/architecture.md): each library links only the ones below it.
@@ -90,6 +100,23 @@ usc_library(usc_train     train          DEPS usc_testbed usc_config usc_metrics
 usc_library(usc_sweep     sweep          DEPS usc_train)    # grids and their runs: local pool, Slurm
 usc_library(usc_report    report         DEPS usc_sweep)    # tables, plots, the paper's and the field's figures
 usc_library(usc_video     video          DEPS usc_train)    # episode videos
+
+# The public API (include/usc/, docs/architecture.md): one umbrella target, installed with a package config so
+# that an outside project can find_package(usc) and link usc::usc.
+add_library(usc_api INTERFACE)
+target_link_libraries(usc_api INTERFACE usc_report usc_video)
+target_compile_options(usc_api INTERFACE ${USC_EXPORTED_OPTIONS})
+set_target_properties(usc_api PROPERTIES EXPORT_NAME usc)
+install(TARGETS usc_api EXPORT usc-targets COMPONENT dev)
+install(DIRECTORY include/usc DESTINATION include COMPONENT dev)
+install(DIRECTORY models DESTINATION share/usc COMPONENT dev)
+install(EXPORT usc-targets NAMESPACE usc:: DESTINATION lib/cmake/usc COMPONENT dev)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/usc-config.cmake.in ${CMAKE_BINARY_DIR}/usc-config.cmake
+                              INSTALL_DESTINATION lib/cmake/usc)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/usc-config-version.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/usc-config.cmake ${CMAKE_BINARY_DIR}/usc-config-version.cmake
+        DESTINATION lib/cmake/usc COMPONENT dev)
 
 # The MuJoCo models are read from the source tree (testbed/mujoco/mujoco_model.cpp). Private to that
 # library, so no other object file depends on where the checkout lives (ccache shares them).
@@ -145,6 +172,13 @@ if(USC_BUILD_TESTS)
   add_test(NAME doc_links COMMAND ${USC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_links.py --anchors
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(doc_links PROPERTIES LABELS docs)
+  # The installed package: an outside project find_packages it, makes CarGoal1 and checks a trajectory hash
+  # against `usc rollout` (tests/package/). Not for sanitizer or fuzz builds: their objects need their flags.
+  if(NOT USC_SANITIZE AND NOT USC_FUZZ)
+    add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+             -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/package/run.cmake)
+    set_tests_properties(package PROPERTIES LABELS package TIMEOUT 600)
+  endif()
 endif()
 
 if(USC_PYTHON)

@@ -41,7 +41,7 @@ def layers_from_cmake(root):
 
 ALLOWED = layers_from_cmake(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 # Folders on top of everything: they may include any project header.
-TOP = ("tests", "bench", "fuzz", "python")
+TOP = ("tests", "bench", "fuzz", "python", "include")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
 

@@ -148,7 +148,6 @@ ItemOutcome run_sweep_item(const std::string& sweep_dir, const SweepItem& it, co
   const ItemLock lock(p.lock);
   if (!lock.held()) return ItemOutcome::Busy;
   if (fs::exists(p.result)) return ItemOutcome::Skipped;  // finished while we waited for the lock
-  const auto t0 = std::chrono::steady_clock::now();
   try {
     // The id pins the resolved config: a build whose defaults changed must not fill an old plan.
     const std::string id_now = recompute_item_id(it);
@@ -156,6 +155,7 @@ ItemOutcome run_sweep_item(const std::string& sweep_dir, const SweepItem& it, co
       throw UscError("item " + std::to_string(it.index) + " resolves to id " + id_now + ", not the planned " + it.id +
                      ": this build's defaults or the config file changed since planning; plan again");
     const nlohmann::json final_json = train_or_resume(it, p, progress);
+    const auto t_after_training = std::chrono::steady_clock::now();   // final.json has the training time
     const EvalReport ev = evaluate_run(p.run, it.eval_episodes, std::nullopt);
     nlohmann::json result = {{"id", it.id},         {"index", it.index}, {"env", it.env},
                              {"agent", it.agent},   {"label", it.label}, {"seed", it.seed},
@@ -165,7 +165,7 @@ ItemOutcome run_sweep_item(const std::string& sweep_dir, const SweepItem& it, co
                              {"final_test", final_json.value("final_test", nlohmann::json())},
                              {"parameter_hash", final_json.value("parameter_hash", "")}};
     if (it.costmap_layouts > 0) result["costmap"] = costmaps(it, p);
-    const double here = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double here = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_after_training).count();
     // Training time accumulates over resumed attempts (final.json); the rest is this attempt's.
     result["wall_seconds"] = final_json.value("wall_time_s", 0.0) + here;
     write_file_atomic(p.result, result.dump(1) + "\n");

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "arrays.h"
-#include "metrics/cost_map.h"
+#include "usc/cost_field.h"
 #include "py_env.h"
-#include "testbed/car/car_env.h"
+#include "usc/envs.h"
 
 namespace usc::py {
 namespace {

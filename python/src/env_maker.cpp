@@ -3,9 +3,8 @@
 #include <cmath>
 #include <memory>
 
-#include "scenarios/scenario_loader.h"
-#include "testbed/car/car_env.h"
-#include "testbed/registry.h"
+#include "usc/scenarios.h"
+#include "usc/envs.h"
 
 namespace usc::py {
 namespace {

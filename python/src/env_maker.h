@@ -7,8 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "testbed/core/env.h"
-#include "testbed/core/vector_env.h"
+#include "usc/envs.h"
 
 namespace usc::py {
 

@@ -5,8 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "common/error.h"
-#include "testbed/registry.h"
+#include "usc/envs.h"
 
 namespace usc::py {
 namespace pyb = pybind11;

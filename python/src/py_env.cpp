@@ -2,11 +2,9 @@
 
 #include "arrays.h"
 #include "env_maker.h"
-#include "metrics/cost_map.h"
-#include "metrics/render.h"
-#include "metrics/scene.h"
+#include "usc/cost_field.h"
 #include "seeds.h"
-#include "testbed/car/car_env.h"
+#include "usc/envs.h"
 
 namespace usc::py {
 

@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "testbed/core/env.h"
+#include "usc/envs.h"
 
 namespace usc {
 class CarEnv;

@@ -16,8 +16,7 @@
 #include "arrays.h"
 #include "env_maker.h"
 #include "seeds.h"
-#include "testbed/car/car_env.h"
-#include "testbed/core/vector_env.h"
+#include "usc/envs.h"
 
 namespace usc::py {
 namespace {

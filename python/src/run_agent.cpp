@@ -10,10 +10,9 @@
 #include <memory>
 #include <string>
 
-#include "agents/agent.h"
+#include "usc/agents.h"
 #include "arrays.h"
-#include "train/config/run_config.h"
-#include "train/run_setup.h"
+#include "usc/training.h"
 
 namespace usc::py {
 namespace {
