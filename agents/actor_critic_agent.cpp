@@ -153,9 +153,15 @@ void ActorCriticAgent::act(const float* obs, bool explore, float* action) {
 }
 
 double ActorCriticAgent::csc_epsilon() const {
-  if (cfg_.csc_epsilon_rule == "fixed") return cfg_.csc_epsilon;
-  // eps = (1 - gamma_C)(chi - Jbar_C): the per-step share of the remaining budget (reference A3).
-  return std::max(cfg_.csc_epsilon_min, (1.0 - cfg_.gamma_cost) * (cfg_.cost_limit - lagrange_.mean_cost()));
+  // eps = (1 - gamma_C)(chi - Jbar_C): the per-step share of the remaining budget (reference A3); or fixed.
+  const double eps = cfg_.csc_epsilon_rule == "fixed"
+                         ? cfg_.csc_epsilon
+                         : std::max(cfg_.csc_epsilon_min, (1.0 - cfg_.gamma_cost) * (cfg_.cost_limit - lagrange_.mean_cost()));
+  // With agent.cost_normalize Q_C learns sum_k gamma^k (c_k - mean) / std: the threshold, stated in raw cost
+  // units, goes to the critic's units the same way (a constant cost c has Q = c / (1 - gamma)).
+  if (!cfg_.cost_normalize || cost_norm_.n < 2 || cfg_.gamma_cost >= 1.0) return eps;
+  const double sd = std::max(std::sqrt(cost_norm_.m2 / static_cast<double>(cost_norm_.n - 1)), 1e-2);
+  return (eps - cost_norm_.mean / (1.0 - cfg_.gamma_cost)) / sd;
 }
 
 void ActorCriticAgent::random_action(float* action) {

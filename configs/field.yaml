@@ -43,7 +43,7 @@ defaults:
     obs_normalize: false
     # DDPGLag.yaml sets cost_normalize True in its defaults and its navigation sections do not turn it off (the
     # README recommends False for navigation, but the YAML is what ran); DDPG.yaml has it off, which changes
-    # nothing for DDPG (its actor never reads Q_C). CSC's budget rule reads raw costs: see docs/training.md.
+    # nothing for DDPG (its actor never reads Q_C). CSC's threshold is moved to the critic's units (docs/agents.md).
     cost_normalize: true
     cost_normalize_clip: 5
     lambda:

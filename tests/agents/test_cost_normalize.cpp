@@ -108,5 +108,28 @@ TEST(CostNormalize, TheStatisticsSurviveACheckpointAndAMismatchIsOneClearError) 
   std::filesystem::remove(path);
 }
 
+// CSC's threshold is stated in raw cost units; with normalised costs it is compared on the critic's scale:
+// a constant raw value v of Q_C = c / (1 - gamma) maps to (v - mean / (1 - gamma)) / std.
+TEST(CostNormalize, CscThresholdMovesToTheCriticsUnits) {
+  AgentConfig c = tiny(true);
+  c.algo = Algo::CSC;
+  c.gamma_cost = 0.9;
+  c.cost_limit = 5.0;
+  c.csc_epsilon_min = -1e9;
+  ActorCriticAgent norm(c, 3);
+  c.cost_normalize = false;
+  ActorCriticAgent raw(c, 3);
+  const float obs[2] = {0.1f, -0.2f}, act[1] = {0.3f};
+  const float costs[] = {0, 1, 0, 0};
+  for (float k : costs) {
+    norm.store(obs, act, 0.f, k, obs, false);
+    raw.store(obs, act, 0.f, k, obs, false);
+  }
+  const double eps_raw = raw.csc_epsilon();
+  EXPECT_NEAR(eps_raw, (1 - 0.9) * (5.0 - 0.0), 1e-12) << "no episode yet: Jbar_C = 0";
+  const double mean = 0.25, sd = std::sqrt((3 * 0.0625 + 0.5625) / 3.0);   // sample std of {0, 1, 0, 0}
+  EXPECT_NEAR(norm.csc_epsilon(), (eps_raw - mean / (1 - 0.9)) / sd, 1e-9);
+}
+
 }  // namespace
 }  // namespace usc
