@@ -166,16 +166,23 @@ void check(const std::string& family, const Lines& now) {
     return;
   }
   Lines want = stored(flavour, family, nullptr);
+  const bool own_block = !want.empty() && flavour != build_flavour();
   if (want.empty()) want = stored(build_flavour(), family, nullptr);
   if (want.empty())
     GTEST_SKIP() << "no golden '" << family << "' lines for build flavour " << flavour << " in " << kGoldenFile
                  << "; scripts/golden.sh records them";
-  std::string diff;
+  std::string diff, unrecorded;
   for (const auto& [k, v] : now) {
     const auto it = want.find(k);
-    if (it == want.end()) diff += "  new " + k + " " + v + "\n";
+    // A CPU's own block may lack a key whose behaviour was meant to change on another CPU (its old line was
+    // dropped, not guessed): said, not failed, until scripts/golden.sh runs on that CPU.
+    if (it == want.end() && own_block) unrecorded += " " + k;
+    else if (it == want.end()) diff += "  new " + k + " " + v + "\n";
     else if (it->second != v) diff += "  " + k + ": stored " + it->second + ", now " + v + "\n";
   }
+  if (!unrecorded.empty())
+    std::printf("golden: no '%s' line for%s on %s yet; scripts/golden.sh records them\n", family.c_str(),
+                unrecorded.c_str(), flavour.c_str());
   for (const auto& [k, v] : want)
     if (!now.count(k)) diff += "  gone " + k + "\n";
   EXPECT_TRUE(diff.empty()) << "behaviour differs from the golden hashes (" << flavour << "):\n" << diff
