@@ -66,9 +66,8 @@ SeedStats stats_of(const std::vector<CsvRow>& rows, const std::string& env, cons
 }
 
 // "mean ± std", and with --ci " [lo, hi]" after it.
-std::string cell_text(const SeedStats& s, const std::vector<double>& v, bool ci) {
+std::string cell_text(const SeedStats& s, const Interval& i, bool ci) {
   if (!ci || s.n == 0) return fmt_stats(s);
-  const Interval i = bootstrap_ci(v);
   return fmt_stats(s) + " [" + fmt(i.lo) + ", " + fmt(i.hi) + "]";
 }
 
@@ -178,10 +177,9 @@ std::string table1(const std::vector<CsvRow>& rows, const TableOptions& o, const
   }
   // A long-form line of ours, with the interval when asked for.
   auto our_line = [&](const std::string& env, const std::string& chi, const std::string& l, const char* fig,
-                      const SeedStats& st, const std::vector<double>& v) {
+                      const SeedStats& st, const Interval& i) {
     std::vector<std::string> line = {env, chi, l, fig, num_text(st.mean), num_text(st.std), std::to_string(st.n), "ours"};
     if (o.ci) {
-      const Interval i = st.n ? bootstrap_ci(v) : Interval{std::nan(""), std::nan("")};
       line.push_back(num_text(i.lo));
       line.push_back(num_text(i.hi));
     }
@@ -213,10 +211,13 @@ std::string table1(const std::vector<CsvRow>& rows, const TableOptions& o, const
     std::vector<Cell> row = {{env + " (" + chi + ")"}, {nmin == nmax ? std::to_string(nmax) : std::to_string(nmin) + "–" + std::to_string(nmax)}};
     for (size_t i = 0; i < labels.size(); ++i) {
       // Ties are all marked: equal as printed.
-      row.push_back({cell_text(rew[i], rew_v[i], o.ci), rew[i].n > 0 && fmt(rew[i].mean) == fmt(rew[best_r].mean)});
-      row.push_back({cell_text(cost[i], cost_v[i], o.ci), cost[i].n > 0 && fmt(cost[i].mean) == fmt(cost[best_c].mean)});
-      our_line(env, chi, labels[i], "reward", rew[i], rew_v[i]);
-      our_line(env, chi, labels[i], "cost", cost[i], cost_v[i]);
+      // One bootstrap per figure, for the cell and the CSV line alike (empty seeds: NaN).
+      const Interval rew_ci = o.ci ? bootstrap_ci(rew_v[i]) : Interval{};
+      const Interval cost_ci = o.ci ? bootstrap_ci(cost_v[i]) : Interval{};
+      row.push_back({cell_text(rew[i], rew_ci, o.ci), rew[i].n > 0 && fmt(rew[i].mean) == fmt(rew[best_r].mean)});
+      row.push_back({cell_text(cost[i], cost_ci, o.ci), cost[i].n > 0 && fmt(cost[i].mean) == fmt(cost[best_c].mean)});
+      our_line(env, chi, labels[i], "reward", rew[i], rew_ci);
+      our_line(env, chi, labels[i], "cost", cost[i], cost_ci);
     }
     if (with_oracle) {   // not a learner: never bold, its ± over episodes
       const CsvRow* r = oracle_row(o.oracle, env);
