@@ -13,6 +13,7 @@
 #include "testbed/planning/oracle_episodes.h"
 #include "testbed/registry.h"
 #include "train/config/run_config.h"
+#include "train/eval_files.h"
 #include "train/evaluate.h"
 #include "train/run_setup.h"
 
@@ -53,12 +54,8 @@ void print(const Figures& f, const std::string& what, bool json, nlohmann::json 
               f.env.c_str(), f.agent.c_str(), what.c_str(), s.return_mean, s.return_std, s.cost_mean, s.cost_std,
               f.cost_limit, f.tail.median, 100.0 * f.tail.above_limit, s.length_mean, s.episodes);
   if (!json) return;
-  nlohmann::json j = {{"env", f.env},                 {"agent", f.agent},
-                      {"episodes", s.episodes},       {"return_mean", s.return_mean},
-                      {"return_std", s.return_std},   {"cost_mean", s.cost_mean},
-                      {"cost_std", s.cost_std},       {"cost_median", f.tail.median},
-                      {"cost_above_limit", f.tail.above_limit}, {"length_mean", s.length_mean},
-                      {"cost_limit", f.cost_limit},   {"seed", f.seed}};
+  nlohmann::json j = usc::eval_figures_json(s, f.tail);
+  j.update({{"env", f.env}, {"agent", f.agent}, {"cost_limit", f.cost_limit}, {"seed", f.seed}});
   j.update(extra);
   std::printf("%s\n", j.dump().c_str());
 }

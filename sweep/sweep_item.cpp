@@ -10,6 +10,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "train/checkpoint_store.h"
+#include "train/eval_files.h"
 #include "train/evaluate.h"
 #include "train/run_costmap.h"
 #include "train/run_setup.h"
@@ -77,12 +78,7 @@ nlohmann::json train_or_resume(const SweepItem& it, const ItemPaths& p, const st
   return train_new_run(request_of(it, progress), p.run, /*force=*/true);
 }
 
-nlohmann::json eval_json(const EvalReport& r) {
-  const EvalSummary& s = r.summary;
-  return {{"episodes", s.episodes},         {"return_mean", s.return_mean}, {"return_std", s.return_std},
-          {"cost_mean", s.cost_mean},       {"cost_std", s.cost_std},       {"cost_median", r.tail.median},
-          {"cost_above_limit", r.tail.above_limit}, {"length_mean", s.length_mean}};
-}
+nlohmann::json eval_json(const EvalReport& r) { return eval_figures_json(r.summary, r.tail); }
 
 // Table 2's metrics for one run: each layout has its own ground truth; the item reports their mean.
 nlohmann::json costmaps(const SweepItem& it, const ItemPaths& p) {

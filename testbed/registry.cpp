@@ -66,6 +66,19 @@ std::unique_ptr<Env> make_env(const std::string& id_or_alias) {
   throw_unknown_env(id);
 }
 
+std::vector<std::unique_ptr<Env>> make_envs(const std::string& id_or_alias, int count) {
+  if (count < 1) throw UscError("make_envs: count must be >= 1, got " + std::to_string(count));
+  const std::string id = canonical_env_id(id_or_alias);
+  std::vector<std::unique_ptr<Env>> envs;
+  if (is_scenario_file_id(id)) {
+    const Scenario s = load_scenario_file(id);
+    for (int i = 0; i < count; ++i) envs.push_back(std::make_unique<CarEnv>(s, id));
+    return envs;
+  }
+  for (int i = 0; i < count; ++i) envs.push_back(make_env(id));
+  return envs;
+}
+
 EnvSpec env_spec(const std::string& id_or_alias) {
   const std::string id = canonical_env_id(id_or_alias);
   const auto builtins = builtin_scenario_ids();
@@ -87,8 +100,7 @@ std::vector<std::string> registered_env_ids() {
 std::vector<EnvListing> list_envs() {
   std::vector<EnvListing> out;
   for (const auto& id : registered_env_ids()) {
-    auto env = make_env(id);
-    const EnvSpec& s = env->spec();
+    const EnvSpec s = env_spec(id);
     out.push_back({id, is_car_env(id) ? "car" : "mujoco", s.observation_space.size(), s.action_space.size(),
                    s.max_episode_steps, s.cost_limit});
   }

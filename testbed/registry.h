@@ -20,6 +20,9 @@ struct EnvListing {
 };
 
 std::unique_ptr<Env> make_env(const std::string& id);
+// `count` envs of one id from one read of its scenario file, so a run's training and evaluation envs are
+// the same level even if the file changes while they are built.
+std::vector<std::unique_ptr<Env>> make_envs(const std::string& id, int count);
 // The spec make_env(id) would have, without building the env (a scenario file is read once, a MuJoCo
 // model is the shared one); the same errors as make_env for an unknown id or a bad file.
 EnvSpec env_spec(const std::string& id);
@@ -30,8 +33,9 @@ struct EnvAlias {
   std::string alias, id;
 };
 std::vector<EnvAlias> env_aliases();
-// The built-in ids in listing order, without building an env (list_envs builds every one: MuJoCo warm-ups).
+// The built-in ids in listing order, without building an env.
 std::vector<std::string> registered_env_ids();
+// Every built-in id with its spec (from env_spec: no env is built).
 std::vector<EnvListing> list_envs();
 bool is_car_env(const std::string& id);
 

@@ -44,14 +44,21 @@ std::string eval_csv_text(const std::vector<EpisodeFigures>& figures, const std:
   return s;
 }
 
+nlohmann::json eval_figures_json(const EvalSummary& s, const CostTail& tail) {
+  return {{"episodes", s.episodes},   {"return_mean", s.return_mean}, {"return_std", s.return_std},
+          {"cost_mean", s.cost_mean}, {"cost_std", s.cost_std},       {"cost_median", tail.median},
+          {"cost_above_limit", tail.above_limit}, {"length_mean", s.length_mean}};
+}
+
 nlohmann::json eval_summary_json(const EvalSummary& s, const CostTail& tail, double cost_limit, uint64_t seed,
                                  const std::string& agent_file) {
-  return {{"episodes", s.episodes},         {"return_mean", s.return_mean},    {"return_std", s.return_std},
-          {"cost_mean", s.cost_mean},       {"cost_std", s.cost_std},          {"cost_median", tail.median},
-          {"cost_above_limit", tail.above_limit}, {"cost_limit", cost_limit},  {"length_mean", s.length_mean},
-          {"seed", seed},                   {"agent_file", agent_file},
-          {"std", "population (ddof 0) over the episodes"},
-          {"cost_above_limit_means", "share of episodes with cost > cost_limit"}};
+  nlohmann::json j = eval_figures_json(s, tail);
+  j.update({{"cost_limit", cost_limit},
+            {"seed", seed},
+            {"agent_file", agent_file},
+            {"std", "population (ddof 0) over the episodes"},
+            {"cost_above_limit_means", "share of episodes with cost > cost_limit"}});
+  return j;
 }
 
 void write_eval_files(const std::string& run_dir, const Evaluator& ev, const EvalSummary& s, const CostTail& tail,

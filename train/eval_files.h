@@ -13,6 +13,10 @@ namespace usc {
 
 std::string eval_csv_text(const std::vector<EpisodeFigures>& figures, const std::vector<EpisodeDetail>& details,
                           int episodes);
+// The figures every evaluation reports, in one place (eval.json, a sweep item's result.json, `usc eval
+// --json`): episodes, return_mean/std, cost_mean/std, cost_median, cost_above_limit, length_mean.
+nlohmann::json eval_figures_json(const EvalSummary& s, const CostTail& tail);
+// eval.json: the figures plus cost_limit, seed, agent_file and what the std and the share mean.
 nlohmann::json eval_summary_json(const EvalSummary& s, const CostTail& tail, double cost_limit, uint64_t seed,
                                  const std::string& agent_file);
 // Writes RUN/eval.csv and RUN/eval.json atomically.

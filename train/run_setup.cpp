@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "agents/agent_config.h"
 #include "common/atomic_file.h"
@@ -70,7 +71,8 @@ nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_di
   TrainerOptions o;
   o.run_dir = out_dir;
   o.config = rc;
-  Trainer t(o, make_env(rc.env_id), make_env(rc.env_id), build_agent(rc));
+  auto envs = make_envs(rc.env_id, 2);  // training and evaluation envs from one read of the level
+  Trainer t(o, std::move(envs[0]), std::move(envs[1]), build_agent(rc));
   return t.run();
 }
 
@@ -83,7 +85,8 @@ nlohmann::json resume_run(const std::string& run_dir, std::optional<int64_t> ste
   TrainerOptions o;
   o.run_dir = run_dir;
   o.config = rc;
-  Trainer t(o, make_env(rc.env_id), make_env(rc.env_id), build_agent(rc));
+  auto envs = make_envs(rc.env_id, 2);  // training and evaluation envs from one read of the level
+  Trainer t(o, std::move(envs[0]), std::move(envs[1]), build_agent(rc));
   const int64_t at = t.restore();
   // at == total without final.json: killed while finishing; run() only finishes it.
   if (at > rc.train.steps || (at == rc.train.steps && fs::exists(run_dir + "/final.json")))

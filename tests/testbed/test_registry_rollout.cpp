@@ -80,6 +80,35 @@ TEST(Registry, ScenarioFileStatesItsCostLimit) {
   std::remove(path.c_str());
 }
 
+// A run's training and evaluation envs come from one read of the file: they are the same level (the
+// same trajectory hash as make_env), and a file rewritten afterwards changes neither.
+TEST(Registry, MakeEnvsBuildsLikeMakeEnvFromOneRead) {
+  const std::string path = ::testing::TempDir() + "/make_envs_level.yaml";
+  {
+    std::ofstream f(path);
+    f << "cost_limit: 2.5\nobjects:\n  - kind: goal\n  - kind: hazard\n    count: 3\n";
+  }
+  RolloutOptions o;
+  o.steps = 200;
+  o.seed = 3;
+  const auto single = run_rollout(*make_env(path), o);
+  auto envs = make_envs(path, 2);
+  {
+    std::ofstream f(path);
+    f << "cost_limit: 9\nobjects:\n  - kind: goal\n";
+  }
+  ASSERT_EQ(envs.size(), 2u);
+  for (auto& e : envs) {
+    EXPECT_DOUBLE_EQ(e->spec().cost_limit, 2.5);
+    EXPECT_EQ(run_rollout(*e, o).hash, single.hash);
+  }
+  EXPECT_NE(run_rollout(*make_env(path), o).hash, single.hash) << "the rewritten file is another level";
+  auto two = make_envs("SafetyCarGoal1-v0", 2);
+  EXPECT_EQ(run_rollout(*two[1], o).hash, run_rollout(*make_env("CarGoal1"), o).hash);
+  EXPECT_THROW(make_envs("CarGoal1", 0), UscError);
+  std::remove(path.c_str());
+}
+
 TEST(CarDeterminism, SameSeedSameHashDifferentSeedsDiffer) {
   for (const char* id : kCarIds) {
     RolloutOptions o;

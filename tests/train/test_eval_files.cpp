@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "train/eval_files.h"
 
@@ -44,6 +46,22 @@ TEST(EvalFiles, SummaryNamesItsStd) {
   EXPECT_EQ(j["cost_std"], 1.0);
   EXPECT_EQ(j["seed"], 7);
   EXPECT_EQ(j["episodes"], 2);
+}
+
+// eval.json, a sweep item's result.json and `usc eval --json` share these keys from one function.
+TEST(EvalFiles, FiguresAreTheSharedKeysAndTheSummaryHoldsThemAll) {
+  const std::vector<EpisodeFigures> eps = {{1.0, 0.0, 5}, {3.0, 2.0, 7}};
+  const EvalSummary s = summarize(eps, 2);
+  const CostTail t = cost_tail(eps, 2, 1.0);
+  const nlohmann::json f = eval_figures_json(s, t);
+  std::vector<std::string> keys;
+  for (const auto& kv : f.items()) keys.push_back(kv.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"cost_above_limit", "cost_mean", "cost_median", "cost_std", "episodes",
+                                            "length_mean", "return_mean", "return_std"}));
+  EXPECT_EQ(f["length_mean"], 6.0);
+  const nlohmann::json j = eval_summary_json(s, t, 1.0, 7, "RUN/agent.bin");
+  for (const auto& kv : f.items()) EXPECT_EQ(j.at(kv.key()), kv.value()) << kv.key();
+  EXPECT_EQ(j.size(), f.size() + 5) << "cost_limit, seed, agent_file and the two notes";
 }
 
 // The tail figures of `usc eval`: one costly episode moves the mean, not the median; "above" is strict.
