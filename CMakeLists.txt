@@ -168,6 +168,9 @@ if(USC_BUILD_TESTS)
   add_test(NAME layers COMMAND ${USC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py
            ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(layers PROPERTIES LABELS layers)
+  add_test(NAME layers_cases COMMAND ${USC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tests/layers/check_layers_cases.py
+           ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py)
+  set_tests_properties(layers_cases PROPERTIES LABELS layers)
   # Every relative link and picture in README.md and docs/ resolves, headings included.
   add_test(NAME doc_links COMMAND ${USC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_links.py --anchors
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
@@ -191,6 +194,6 @@ if(USC_BUILD_BENCH)
   foreach(b ${bench_srcs})
     get_filename_component(bname ${b} NAME_WE)
     add_executable(${bname} ${b})
-    target_link_libraries(${bname} PRIVATE usc_report usc_video benchmark::benchmark)
+    target_link_libraries(${bname} PRIVATE usc_api benchmark::benchmark)  # public headers only
   endforeach()
 endif()

@@ -4,10 +4,9 @@
 
 #include <vector>
 
-#include "agents/actor_critic_agent.h"
-#include "agents/nn/gemm.h"
-#include "agents/nn/influence.h"
-#include "common/rng.h"
+#include "usc/agents.h"
+#include "usc/envs.h"
+#include "usc/kernels.h"
 
 namespace {
 

@@ -4,11 +4,9 @@
 // CarGoal2 <= 50 ms on one core.
 #include <benchmark/benchmark.h>
 
-#include "common/rng.h"
-#include "metrics/cost_map.h"
-#include "testbed/hazard/hazard_field.h"
-#include "scenarios/placement.h"
-#include "scenarios/scenario_loader.h"
+#include "usc/cost_field.h"
+#include "usc/envs.h"
+#include "usc/scenarios.h"
 
 namespace {
 

@@ -6,10 +6,7 @@
 
 #include <vector>
 
-#include "common/rng.h"
-#include "testbed/mujoco/fetch_reach_env.h"
-#include "testbed/mujoco/half_cheetah_env.h"
-#include "testbed/core/vector_env.h"
+#include "usc/envs.h"
 
 namespace {
 

@@ -6,10 +6,9 @@
 
 #include <vector>
 
-#include "scenarios/scenario_loader.h"
-#include "testbed/car/car_env.h"
-#include "testbed/planning/level_report.h"
-#include "testbed/planning/oracle.h"
+#include "usc/envs.h"
+#include "usc/planning.h"
+#include "usc/scenarios.h"
 
 namespace {
 

@@ -5,12 +5,10 @@
 //   build/bench_video --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
-#include "metrics/scene.h"
-#include "metrics/video_frame.h"
-#include "scenarios/scenario_loader.h"
-#include "testbed/car/car_env.h"
-#include "video/video_episode.h"
-#include "video/video_overlay.h"
+#include "usc/cost_field.h"
+#include "usc/envs.h"
+#include "usc/scenarios.h"
+#include "usc/video.h"
 
 namespace {
 

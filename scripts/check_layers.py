@@ -42,6 +42,8 @@ def layers_from_cmake(root):
 ALLOWED = layers_from_cmake(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 # Folders on top of everything: they may include any project header.
 TOP = ("tests", "bench", "fuzz", "python", "include")
+# Of those, the public API's users (docs/architecture.md, "The public API"): their project headers are usc/*.h.
+PUBLIC_ONLY = ("bench", "python")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
 
@@ -51,6 +53,22 @@ def folder_of(path):
     return folder if folder in ALLOWED else None
 
 
+def private_includes(root, rel_dir, filenames):
+    """Lines of a public-API user that include a project header other than include/usc/*.h."""
+    out = []
+    for name in filenames:
+        if not name.endswith((".h", ".cpp")):
+            continue
+        rel = os.path.join(rel_dir, name).replace(os.sep, "/")
+        with open(os.path.join(root, rel), encoding="utf-8") as f:
+            for lineno, line in enumerate(f, 1):
+                m = INCLUDE.match(line)
+                if m and "/" in m.group(1) and not m.group(1).startswith("usc/"):
+                    if os.path.exists(os.path.join(root, m.group(1))):
+                        out.append(f'{rel}:{lineno}: includes "{m.group(1)}"; {rel_dir.split("/")[0]}/ includes only the public usc/*.h headers')
+    return out
+
+
 def main(root):
     bad = []
     for dirpath, dirnames, filenames in os.walk(root):
@@ -58,7 +76,11 @@ def main(root):
         if rel_dir == ".":
             dirnames[:] = [d for d in dirnames if not d.startswith((".", "build"))]
             continue
-        if rel_dir.split(os.sep)[0] in TOP:
+        top = rel_dir.split(os.sep)[0]
+        if top in PUBLIC_ONLY:
+            bad.extend(private_includes(root, rel_dir, filenames))
+            continue
+        if top in TOP:
             continue
         for name in filenames:
             if not name.endswith((".h", ".cpp")):

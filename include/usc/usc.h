@@ -4,5 +4,8 @@
 #include "usc/agents.h"
 #include "usc/cost_field.h"
 #include "usc/envs.h"
+#include "usc/kernels.h"
+#include "usc/planning.h"
 #include "usc/scenarios.h"
 #include "usc/training.h"
+#include "usc/video.h"
