@@ -47,11 +47,16 @@ void prepare_new_run_dir(const std::string& dir, bool force) {
 }
 
 
-RunConfig resolve_new_run(ConfigRequest req) {
-  parse_algo(req.agent_name);                // a bad --agent first: cheapest to report
-  // Safety-Gymnasium's ids run as ours, so a config's CarGoal1: section applies to SafetyCarGoal1-v0 too.
+namespace {
+
+// A bad --agent first: cheapest to report. Safety-Gymnasium's ids run as ours, so a config's CarGoal1:
+// section applies to SafetyCarGoal1-v0 too.
+void check_agent_and_canonicalize(ConfigRequest& req) {
+  parse_algo(req.agent_name);
   req.env_id = canonical_env_id(req.env_id);
-  const EnvSpec spec = env_spec(req.env_id);   // no env built; an unknown id lists the valid ones
+}
+
+RunConfig resolve_with_spec(ConfigRequest req, const EnvSpec& spec) {
   req.valid_env_ids = registered_env_ids();   // the config's valid sections; no env built
   req.env_cost_limit = spec.cost_limit;
   RunConfig rc = resolve_config(req);
@@ -60,9 +65,25 @@ RunConfig resolve_new_run(ConfigRequest req) {
   return rc;
 }
 
+}  // namespace
+
+RunConfig resolve_new_run(ConfigRequest req) {
+  check_agent_and_canonicalize(req);
+  const EnvSpec spec = env_spec(req.env_id);   // no env built; an unknown id lists the valid ones
+  return resolve_with_spec(std::move(req), spec);
+}
+
+RunConfig resolve_new_run(ConfigRequest req, const EnvSpec& spec) {
+  check_agent_and_canonicalize(req);
+  return resolve_with_spec(std::move(req), spec);
+}
+
 nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_dir, bool force,
                              const std::function<void(const RunConfig&)>& announce) {
-  RunConfig rc = resolve_new_run(req);
+  ConfigRequest checked = req;
+  check_agent_and_canonicalize(checked);   // before the level is read, as resolve_new_run orders them
+  auto envs = make_envs(checked.env_id, 2);  // training and evaluation envs from one read of the level
+  RunConfig rc = resolve_with_spec(checked, envs[0]->spec());
   prepare_new_run_dir(out_dir, force);
   write_config_json(out_dir, rc);
   if (announce) announce(rc);
@@ -71,7 +92,6 @@ nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_di
   TrainerOptions o;
   o.run_dir = out_dir;
   o.config = rc;
-  auto envs = make_envs(rc.env_id, 2);  // training and evaluation envs from one read of the level
   Trainer t(o, std::move(envs[0]), std::move(envs[1]), build_agent(rc));
   return t.run();
 }

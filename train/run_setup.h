@@ -20,9 +20,11 @@ namespace usc {
 // Throws unless `dir` is absent or empty; with force, the run-folder entries we own are removed.
 void prepare_new_run_dir(const std::string& dir, bool force);
 
-// Resolves the config for a new run: env created first (its id checked, its spec gives the
+// Resolves the config for a new run: the env's spec first (its id checked, no env built; the spec gives the
 // observation and action sizes and the cost limit chi), then every config source.
 RunConfig resolve_new_run(ConfigRequest req);
+// The same with the spec of envs already built (train_new_run: the level is read once for spec and envs).
+RunConfig resolve_new_run(ConfigRequest req, const EnvSpec& spec);
 
 // `usc train`: resolve, refuse an existing folder, write config.json, train. Returns final.json.
 // `announce` (optional) is called once everything is validated, before training starts.
