@@ -21,7 +21,11 @@ std::string fmt(double v) {
   return buf;
 }
 
-std::string fmt_stats(const SeedStats& s) { return s.n == 0 ? "–" : fmt(s.mean) + " ± " + fmt(s.std); }
+// One seed has no spread to show: its mean alone (a "± 0.00" would read as seeds that agree).
+std::string fmt_stats(const SeedStats& s) {
+  if (s.n == 0) return "–";
+  return s.n == 1 ? fmt(s.mean) : fmt(s.mean) + " ± " + fmt(s.std);
+}
 
 // Agents in the paper's order, then variants in the order they first appear.
 std::vector<std::string> label_order(const std::vector<CsvRow>& rows) {
@@ -67,7 +71,7 @@ SeedStats stats_of(const std::vector<CsvRow>& rows, const std::string& env, cons
 
 // "mean ± std", and with --ci " [lo, hi]" after it.
 std::string cell_text(const SeedStats& s, const Interval& i, bool ci) {
-  if (!ci || s.n == 0) return fmt_stats(s);
+  if (!ci || s.n < 2) return fmt_stats(s);
   return fmt_stats(s) + " [" + fmt(i.lo) + ", " + fmt(i.hi) + "]";
 }
 

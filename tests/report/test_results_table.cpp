@@ -45,15 +45,16 @@ TEST(ResultsTable, Table1MarksHighestRewardAndLowestCostPerTask) {
   // Columns in the paper's order, whatever the CSV's order.
   EXPECT_NE(md.find("| task (χ) | n | ddpg reward | ddpg cost | sc reward | sc cost | usc reward | usc cost |"),
             std::string::npos) << md;
+  // ddpg has one seed: its mean alone, no "± 0.00". sc's two seeds agree on 7: ± 0.00.
   // usc: rewards 8, 10 -> 9.00 ± 1.41; costs 4, 6 -> 5.00 ± 1.41. sc cost 4.00 ± 1.41 is the lowest.
-  EXPECT_NE(md.find("| CarGoal2 (5.00) | 1–2 | **12.00 ± 0.00** | 9.00 ± 0.00 | 7.00 ± 0.00 | **4.00 ± 1.41** | 9.00 ± 1.41 | 5.00 ± 1.41 |"),
+  EXPECT_NE(md.find("| CarGoal2 (5.00) | 1–2 | **12.00** | 9.00 | 7.00 ± 0.00 | **4.00 ± 1.41** | 9.00 ± 1.41 | 5.00 ± 1.41 |"),
             std::string::npos) << md;
 }
 
 TEST(ResultsTable, TiesAreAllMarked) {
   const std::vector<CsvRow> rows = {row("CarGoal1", "sc", 0, 1.0, 0.0), row("CarGoal1", "usc", 0, 2.0, 0.0)};
   const std::string md = make_table(rows, TableOptions{}, "r.csv");
-  EXPECT_NE(md.find("| **0.00 ± 0.00** | **2.00 ± 0.00** | **0.00 ± 0.00** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| **0.00** | **2.00** | **0.00** |"), std::string::npos) << md;
 }
 
 TEST(ResultsTable, PaperRowsSitBesideOurs) {
@@ -99,6 +100,9 @@ TEST(ResultsTable, CiCellsAndColumnsOnlyWhenAskedFor) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "task,cost_limit,label,figure,mean,std,n,source,ci_lo,ci_hi");
   EXPECT_NE(csv.find("CarGoal1,5.00,sc,reward,0.5,0.707107,2,ours,0,1"), std::string::npos) << csv;
   EXPECT_EQ(make_table(rows, TableOptions{}, "r.csv").find('['), std::string::npos);
+  o.format = "md";
+  const std::string one = make_table({row("CarGoal1", "sc", 0, 3.0, 2.0)}, o, "r.csv");
+  EXPECT_NE(one.find("| **3.00** | **2.00** |"), std::string::npos) << "one seed: no spread, no interval: " << one;
 }
 
 TEST(ResultsTable, OmniSafeRowsSitBesideOursForTheTasksItPublishes) {
@@ -124,9 +128,9 @@ TEST(ResultsTable, TheOracleIsAColumnOfItsOwnNeverBold) {
                {"cost_mean", "0.5"}, {"cost_std", "1"}}};
   const std::string md = make_table({row("CarGoal1", "sc", 0, 20.0, 20.0), row("CarGoal2", "sc", 0, 2.0, 9.0)}, o, "r.csv");
   EXPECT_NE(md.find("| sc reward | sc cost | oracle† reward | oracle† cost |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| **20.00 ± 0.00** | **20.00 ± 0.00** | 40.00 ± 3.00 | 0.50 ± 1.00 |"), std::string::npos)
+  EXPECT_NE(md.find("| **20.00** | **20.00** | 40.00 ± 3.00 | 0.50 ± 1.00 |"), std::string::npos)
       << "the oracle's higher reward and lower cost do not take the bold: " << md;
-  EXPECT_NE(md.find("| **9.00 ± 0.00** | – | – |"), std::string::npos) << "no oracle row for CarGoal2: " << md;
+  EXPECT_NE(md.find("| **9.00** | – | – |"), std::string::npos) << "no oracle row for CarGoal2: " << md;
   o.oracle[0].erase("cost_std");
   try {
     make_table({row("CarGoal1", "sc", 0, 20.0, 20.0)}, o, "r.csv");
@@ -142,13 +146,13 @@ TEST(ResultsTable, Table2MarksLowestErrorAndSkipsEnvsWithoutMaps) {
   TableOptions o;
   o.kind = "table2";
   const std::string md = make_table(rows, o, "r.csv");
-  EXPECT_NE(md.find("| Gradient MSE | **0.50 ± 0.00 (n=1)** | **0.50 ± 0.35 (n=2)** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Gradient MSE | **0.50 (n=1)** | **0.50 ± 0.35 (n=2)** |"), std::string::npos) << md;
   EXPECT_EQ(md.find("FetchReachSafe"), std::string::npos);
   o.format = "csv";
   const std::string csv = make_table(rows, o, "r.csv");
   EXPECT_NE(csv.find("CarGoal2,usc,gradient_mse,0.5,0.353553,2,ours"), std::string::npos) << csv;
   o.format = "latex";
-  EXPECT_NE(make_table(rows, o, "r.csv").find("\\textbf{0.50 $\\pm$ 0.00 (n=1)}"), std::string::npos);
+  EXPECT_NE(make_table(rows, o, "r.csv").find("\\textbf{0.50 (n=1)}"), std::string::npos);
   o.format = "md";
   EXPECT_THROW(make_table({row("CarGoal2", "sc", 0, 1, 1)}, o, "r.csv"), UscError) << "no maps at all";
 }
