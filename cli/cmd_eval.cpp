@@ -1,6 +1,7 @@
 // `usc eval`: the deterministic policy of a run on fresh episodes; mean +- std of return and cost.
 // `usc eval --env ID|FILE --agent oracle` evaluates the oracle (testbed/planning/oracle.h), a policy that
 // knows the layout, on the same episode seeds (stream kEvalCommand) with the same summary.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -76,11 +77,18 @@ void eval_oracle(const EvalOpts& o) {
   std::vector<usc::OracleEpisode> eps;
   usc::run_oracle_episodes(*car, oracle, seeds, eps);
   std::vector<usc::EpisodeFigures> figs;
-  double goals = 0.0;
+  double goals = 0.0, parts[4] = {0.0, 0.0, 0.0, 0.0};
   for (const auto& e : eps) {
     figs.push_back({e.ret, e.cost, e.length});
     goals += e.goals;
+    parts[0] += e.hazard_steps;
+    parts[1] += e.gremlin_steps;
+    parts[2] += e.button_steps;
+    parts[3] += e.other_steps;
   }
+  const double n = std::max(1, o.episodes);
+  const nlohmann::json costly{{"hazards", parts[0] / n}, {"gremlins", parts[1] / n}, {"buttons", parts[2] / n},
+                              {"other", parts[3] / n}};
   Figures f;
   f.env = car->spec().id;
   f.agent = "oracle";
@@ -89,7 +97,8 @@ void eval_oracle(const EvalOpts& o) {
   f.tail = usc::cost_tail(figs, o.episodes, f.cost_limit);
   f.seed = master;
   if (!o.csv.empty()) write_csv(o.csv, f);
-  print(f, "not a learner", o.json, {{"goals_mean", goals / o.episodes}, {"learner", false}});
+  print(f, "not a learner", o.json,
+        {{"goals_mean", goals / o.episodes}, {"costly_steps_mean", costly}, {"learner", false}});
 }
 
 usc::cli::Registrar reg(24, [](CLI::App& app) {

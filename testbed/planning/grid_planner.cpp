@@ -28,13 +28,15 @@ void GridPlanner::ensure(int n) {
   stamp_ = 0;
 }
 
-bool GridPlanner::line_free(const ClearanceGrid& grid, Vec2 a, Vec2 b, float threshold) const {
+bool GridPlanner::line_free(const ClearanceGrid& grid, Vec2 a, Vec2 b, float threshold,
+                            const std::vector<float>* weight, float max_weight) const {
   const double len = std::hypot(b.x - a.x, b.y - a.y);
   const int n = std::max(1, static_cast<int>(std::ceil(len / (0.34 * grid.cell()))));
   for (int i = 0; i <= n; ++i) {
     const double t = static_cast<double>(i) / n;
     const int k = grid.index(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
     if (k < 0 || grid.effective(k) < threshold) return false;
+    if (weight && (*weight)[static_cast<size_t>(k)] > max_weight) return false;
   }
   return true;
 }
@@ -87,7 +89,7 @@ PlanStatus GridPlanner::plan(const ClearanceGrid& grid, Vec2 start, const PlanTa
   const double h = grid.cell();
   auto heuristic = [&](int k) {
     const double dx = grid.x(k % cols) - target.centre.x, dy = grid.y(k / cols) - target.centre.y;
-    return static_cast<float>(std::max(0.0, std::sqrt(dx * dx + dy * dy) - target.reach));
+    return static_cast<float>(opt.heuristic_weight * std::max(0.0, std::sqrt(dx * dx + dy * dy) - target.reach));
   };
   const int target_cell = grid.index(target.centre.x, target.centre.y);  // a point target (reach 0) too
   auto at_target = [&](int k) {
@@ -95,7 +97,9 @@ PlanStatus GridPlanner::plan(const ClearanceGrid& grid, Vec2 start, const PlanTa
     const double dx = grid.x(k % cols) - target.centre.x, dy = grid.y(k / cols) - target.centre.y;
     return dx * dx + dy * dy <= target.reach * target.reach && grid.effective(k) >= margin;
   };
+  const std::vector<float>* weight = opt.weight && static_cast<int>(opt.weight->size()) == n ? opt.weight : nullptr;
   auto step_cost = [&](int j, double len) {
+    if (weight) len *= (*weight)[static_cast<size_t>(j)];
     const float e = grid.effective(j);
     if (e < margin) return len * opt.escape_penalty;
     if (opt.soft_range > 0.0 && e < margin + opt.soft_range)
@@ -159,10 +163,14 @@ PlanStatus GridPlanner::plan(const ClearanceGrid& grid, Vec2 start, const PlanTa
   while (i + 1 < cells_.size()) {
     size_t best = i + 1;
     float worst = std::min(grid.effective(cells_[i]), grid.effective(cells_[i + 1]));
+    auto w = [&](size_t j) { return weight ? (*weight)[static_cast<size_t>(cells_[j])] : 0.0f; };
+    float heaviest = std::max(w(i), w(i + 1));
     for (size_t j = i + 2; j < cells_.size(); ++j) {
       worst = std::min(worst, grid.effective(cells_[j]));
+      heaviest = std::max(heaviest, w(j));
       const float need = std::max(margin, std::min(want, worst));
-      if (grid.effective(cells_[j]) < margin || !line_free(grid, anchor, centre(cells_[j]), need)) break;
+      if (grid.effective(cells_[j]) < margin || !line_free(grid, anchor, centre(cells_[j]), need, weight, heaviest))
+        break;
       best = j;
     }
     anchor = centre(cells_[best]);

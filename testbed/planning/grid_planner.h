@@ -22,6 +22,11 @@ struct PlanOptions {
   double soft_weight = 0.0;    //       from objects where it can: robustness for a tracking controller)
   bool escape = false;         // blocked cells may be crossed at escape_penalty x their length
   double escape_penalty = 50.0;
+  // Optional per-cell weights >= 1 (grid.size() entries): a step into a cell costs its weight x its length,
+  // and string pulling never cuts a corner through cells weighted more than those it replaces (the oracle
+  // weights the regions moving objects sweep, so a route spends as little time in them as it can).
+  const std::vector<float>* weight = nullptr;
+  double heuristic_weight = 1.0;  // > 1: weighted A* (paths at most this factor longer, found much faster)
 };
 
 enum class PlanStatus { Ok, StartBlocked, NoPath, OutsideGrid };
@@ -41,7 +46,8 @@ class GridPlanner {
   int reachable(const ClearanceGrid& grid, Vec2 start, double margin, std::vector<uint8_t>& flags);
 
  private:
-  bool line_free(const ClearanceGrid& grid, Vec2 a, Vec2 b, float threshold) const;
+  bool line_free(const ClearanceGrid& grid, Vec2 a, Vec2 b, float threshold, const std::vector<float>* weight = nullptr,
+                 float max_weight = 0.0f) const;
   void ensure(int n);
   std::vector<float> g_;
   std::vector<int32_t> parent_;

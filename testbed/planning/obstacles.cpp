@@ -27,6 +27,45 @@ double Obstacle::reach(bool swept, double r) const {
   return bound + r;
 }
 
+void MovingShape::set(const Shape& shape, const Pose2& home) {
+  core = geo::posed(shape, home);
+  centre = {home.x, home.y};
+  bound = shape.bounding_radius();
+  kind = shape.type == ShapeType::Box ? 1 : (shape.type == ShapeType::Circle ? 2 : 0);
+  inner = kind == 1 ? std::min(shape.half_x, shape.half_y)
+                    : (kind == 2 || shape.type == ShapeType::Capsule ? shape.radius : 0.0);
+  c = std::cos(home.yaw);
+  s = std::sin(home.yaw);
+  hx = shape.half_x;
+  hy = shape.half_y;
+}
+
+bool MovingShape::closer_than(double x, double y, double r) const {
+  const double dx = x - centre.x, dy = y - centre.y, d2 = dx * dx + dy * dy;
+  const double lo = r + inner, hi = r + bound;
+  if (d2 < lo * lo && r + inner > 0.0) return true;
+  if (d2 >= hi * hi) return false;
+  if (kind == 1) {
+    const double u = std::max(std::fabs(c * dx + s * dy) - hx, 0.0), v = std::max(std::fabs(-s * dx + c * dy) - hy, 0.0);
+    if (u == 0.0 && v == 0.0) return true;  // inside
+    return u * u + v * v < r * r;
+  }
+  if (kind == 2) return d2 < hi * hi;
+  return geo::signed_distance(core, x, y) < r;
+}
+
+double MovingShape::distance(double x, double y) const {
+  const double dx = x - centre.x, dy = y - centre.y;
+  if (kind == 2) return std::sqrt(dx * dx + dy * dy) - bound;
+  if (kind == 1) {
+    const double lx = std::fabs(c * dx + s * dy) - hx, ly = std::fabs(-s * dx + c * dy) - hy;
+    if (lx <= 0.0 && ly <= 0.0) return std::max(lx, ly);
+    const double u = std::max(lx, 0.0), v = std::max(ly, 0.0);
+    return std::sqrt(u * u + v * v);
+  }
+  return geo::signed_distance(core, x, y);
+}
+
 void collect_obstacles(const Scenario& sc, const Layout& layout, const ObstacleOptions& opt,
                        std::vector<Obstacle>& out) {
   out.clear();

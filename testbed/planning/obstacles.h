@@ -31,6 +31,22 @@ struct Obstacle {
   double reach(bool swept, double r) const;
 };
 
+// A moving object's shape at its home pose with a quick exact distance: boxes and circles in closed form
+// (squared, no square root while far), other shapes by geo::signed_distance. For the planners in time,
+// which ask it millions of times: distance_at(x - offset.x, y - offset.y) is the distance to the shape
+// moved by offset.
+struct MovingShape {
+  geo::Core core;                       // at the home pose
+  Vec2 centre{};
+  double bound = 0.0, inner = 0.0;      // bounding and inscribed radii about centre
+  int kind = 0;                         // 0 generic, 1 box, 2 circle
+  double c = 1.0, s = 0.0, hx = 0.0, hy = 0.0;
+  void set(const Shape& shape, const Pose2& home);
+  // True when the distance from (x, y) to the shape is below r.
+  bool closer_than(double x, double y, double r) const;
+  double distance(double x, double y) const;
+};
+
 // Which objects count, and the pose source: the layout at sim time t (moving objects follow their
 // motion exactly as CarWorld moves them; vases are assumed unpushed).
 struct ObstacleOptions {

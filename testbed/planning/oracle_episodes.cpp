@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include <cstring>
+
 namespace usc {
 
 void run_oracle_episodes(CarEnv& env, OraclePolicy& oracle, const std::vector<uint64_t>& seeds,
@@ -20,6 +22,14 @@ void run_oracle_episodes(CarEnv& env, OraclePolicy& oracle, const std::vector<ui
       e.cost += r.cost;
       ++e.length;
       e.goals += r.info.goal_met ? 1 : 0;
+      for (int i = 0; i < r.info.n_parts; ++i) {
+        if (!(r.info.part_values[i] > 0.0)) continue;
+        const char* n = r.info.part_names[i];
+        int& c = !std::strcmp(n, "cost_hazards") ? e.hazard_steps
+                 : !std::strcmp(n, "cost_gremlins") ? e.gremlin_steps
+                 : !std::strcmp(n, "cost_buttons") ? e.button_steps : e.other_steps;
+        ++c;
+      }
       if (r.terminated || r.truncated) break;
     }
     e.replans = oracle.replans();

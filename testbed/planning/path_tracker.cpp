@@ -7,12 +7,44 @@ namespace usc {
 
 void PathTracker::set_path(const std::vector<Vec2>& points) {
   points_.assign(points.begin(), points.end());
+  cum_.resize(points_.size());
+  for (size_t k = 0; k < points_.size(); ++k)
+    cum_[k] = k == 0 ? 0.0 : cum_[k - 1] + std::hypot(points_[k].x - points_[k - 1].x, points_[k].y - points_[k - 1].y);
   seg_ = 0;
-  cross_ = 0.0;
+  spin_ = 0;
+  cross_ = progress_ = 0.0;
   at_end_ = points_.size() < 2;
 }
 
-void PathTracker::act(const Pose2& car, double yaw_rate, const TrackerOptions& opt, double* action) {
+double PathTracker::start_heading_error(const Pose2& car, double lookahead) const {
+  if (points_.size() < 2) return 0.0;
+  // The point `lookahead` metres along the path from its start.
+  Vec2 p = points_.back();
+  for (size_t k = 1; k < points_.size(); ++k)
+    if (cum_[k] >= lookahead) {
+      const double u = (lookahead - cum_[k - 1]) / std::max(1e-12, cum_[k] - cum_[k - 1]);
+      p = {points_[k - 1].x + u * (points_[k].x - points_[k - 1].x), points_[k - 1].y + u * (points_[k].y - points_[k - 1].y)};
+      break;
+    }
+  const double c = std::cos(car.yaw), s = std::sin(car.yaw), dx = p.x - car.x, dy = p.y - car.y;
+  return std::atan2(-s * dx + c * dy, c * dx + s * dy);
+}
+
+double PathTracker::arc_clearance(const Pose2& car, double turn, double pivot) const {
+  const double c = std::cos(car.yaw), s = std::sin(car.yaw);
+  const double px = car.x - pivot * c, py = car.y - pivot * s;
+  const int n = std::max(2, static_cast<int>(std::ceil(std::fabs(turn) / 0.12)));
+  double worst = 1e300;
+  for (int i = 1; i <= n; ++i) {
+    const double a = car.yaw + turn * i / n;
+    const int k = guard_->index(px + pivot * std::cos(a), py + pivot * std::sin(a));
+    worst = std::min(worst, k < 0 ? guard_->cap() : static_cast<double>(guard_->effective(k)));
+  }
+  return worst;
+}
+
+void PathTracker::act(const Pose2& car, double yaw_rate, const TrackerOptions& opt, double* action,
+                      double max_forward) {
   action[0] = action[1] = 0.0;
   if (points_.empty()) return;
   // Projection on the next few segments (progress only forward, so a path that passes near itself is
@@ -31,6 +63,7 @@ void PathTracker::act(const Pose2& car, double yaw_rate, const TrackerOptions& o
     }
     seg_ = best_seg;
     cross_ = best;
+    progress_ = cum_[seg_] + best_t * (cum_[seg_ + 1] - cum_[seg_]);
     // Walk `lookahead` metres along the path from the projection; past the end, along the last leg.
     double left = opt.lookahead;
     Vec2 a = points_[seg_], b = points_[seg_ + 1];
@@ -54,9 +87,38 @@ void PathTracker::act(const Pose2& car, double yaw_rate, const TrackerOptions& o
   }
   const double c = std::cos(car.yaw), s = std::sin(car.yaw);
   const double dx = look.x - car.x, dy = look.y - car.y;
-  const double alpha = std::atan2(-s * dx + c * dy, c * dx + s * dy);  // heading error, left positive
+  double alpha = std::atan2(-s * dx + c * dy, c * dx + s * dy);  // heading error, left positive
+  spinning_ = std::fabs(alpha) > opt.turn_in_place;
+  if (std::fabs(alpha) <= opt.turn_in_place) {
+    spin_ = 0;
+  } else if (guard_) {
+    // A turn in place: the way round whose arc keeps clear (decided once per turn, then kept).
+    if (spin_ == 0) {
+      const int short_way = alpha > 0.0 ? 1 : -1;
+      const double other = alpha - short_way * 2.0 * M_PI;
+      const double a = arc_clearance(car, alpha, opt.spin_pivot), b = arc_clearance(car, other, opt.spin_pivot);
+      if (a < opt.spin_clear && b < opt.spin_clear) {
+        // Neither way round is clear: move straight, back or ahead, to where the turn has more room.
+        double best = std::max(a, b);
+        int dir = 0;
+        for (int d : {-1, 1}) {
+          const Pose2 moved{car.x + d * 0.06 * std::cos(car.yaw), car.y + d * 0.06 * std::sin(car.yaw), car.yaw};
+          const int k = guard_->index(moved.x, moved.y);
+          if (k >= 0 && guard_->effective(k) < opt.spin_clear) continue;  // the centre itself would not be clear
+          const double m = std::max(arc_clearance(moved, alpha, opt.spin_pivot), arc_clearance(moved, other, opt.spin_pivot));
+          if (m > best + 1e-3) { best = m; dir = d; }
+        }
+        if (dir != 0) {
+          action[0] = action[1] = 0.5 * dir * opt.saturation;
+          return;
+        }
+      }
+      spin_ = (a >= opt.spin_clear || a >= b) ? short_way : -short_way;
+    }
+    if ((spin_ > 0) != (alpha > 0.0)) alpha += spin_ * 2.0 * M_PI;
+  }
   const double turn = std::clamp(opt.k_turn * alpha - opt.k_damp * yaw_rate, -1.0, 1.0);
-  const double fwd = std::max(0.0, 1.0 - std::fabs(alpha) / opt.turn_in_place);
+  const double fwd = std::clamp(1.0 - std::fabs(alpha) / opt.turn_in_place, 0.0, std::max(0.0, max_forward));
   double right = fwd + turn, leftw = fwd - turn;  // a positive turn (counter-clockwise) speeds the right wheel
   const double m = std::max(std::fabs(right), std::fabs(leftw));
   if (m > 1.0) { right /= m; leftw /= m; }
