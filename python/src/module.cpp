@@ -34,6 +34,11 @@ PYBIND11_MODULE(_core, m) {
     }
     return out;
   });
+  m.def("env_aliases", [] {  // Safety-Gymnasium's ids of our levels, as `usc list` shows them
+    pyb::dict out;
+    for (const auto& a : usc::env_aliases()) out[pyb::str(a.alias)] = a.id;
+    return out;
+  });
   usc::py::bind_env(m);
   usc::py::bind_vector_env(m);
   usc::py::bind_cost_field(m);

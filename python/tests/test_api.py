@@ -13,11 +13,12 @@ def test_the_package_is_the_built_one():
 
 
 def test_list_envs_agrees_with_usc_list():
-    cli = {e["id"]: e for e in last_json(run_usc("list", "--json"))["envs"]}
+    listing = last_json(run_usc("list", "--json"))
+    cli = {e["id"]: e for e in listing["envs"]}
     ids = usc.list_envs()
-    assert set(ids) == set(cli)
+    assert set(ids) == set(cli) | set(listing["aliases"])
     for e in usc.list_envs(details=True):
-        c = cli[e["id"]]
+        c = cli[e.get("alias_of", e["id"])]
         assert (e["obs_dim"], e["act_dim"], e["max_episode_steps"]) == (c["obs_dim"], c["act_dim"], c["max_episode_steps"])
         assert e["cost_limit"] == c["cost_limit"]
     for want in ["CarGoal0", "CarGoal1", "CarGoal2", "CarButton0", "CarButton1", "CarButton2"]:

@@ -11,12 +11,12 @@ See docs/python.md.
 
 from ._core import UscError, __version__, cost_field, costmap
 from .agents import CostCritic, Policy, load_cost_critic, load_policy
-from .env import Env, EnvSpec, list_envs, make
+from .env import Env, EnvSpec, env_aliases, list_envs, make
 from .gymnasium_adapter import gymnasium_env
 from .spaces import Box
 from .vector import VectorEnv
 
 __all__ = [
     "Box", "CostCritic", "Env", "EnvSpec", "Policy", "UscError", "VectorEnv", "__version__", "cost_field", "costmap",
-    "gymnasium_env", "list_envs", "load_cost_critic", "load_policy", "make",
+    "env_aliases", "gymnasium_env", "list_envs", "load_cost_critic", "load_policy", "make",
 ]

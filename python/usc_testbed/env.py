@@ -91,6 +91,16 @@ def make(id_or_scenario_path, **overrides):
 
 
 def list_envs(details=False):
-    """The built-in env ids; with ``details`` one dict per env (sizes, episode length, cost limit)."""
+    """The built-in env ids, then Safety-Gymnasium's ids of them (``SafetyCarGoal1-v0`` ...), as ``usc list``
+    shows them; with ``details`` one dict per id (sizes, episode length, cost limit), an alias's with
+    ``alias_of`` naming its level."""
     envs = _core.list_envs()
+    by_id = {e["id"]: e for e in envs}
+    for alias, level in _core.env_aliases().items():
+        envs.append(dict(by_id[level], id=alias, alias_of=level))
     return envs if details else [e["id"] for e in envs]
+
+
+def env_aliases():
+    """Safety-Gymnasium's ids and the levels they name: ``{"SafetyCarGoal1-v0": "CarGoal1", ...}``."""
+    return dict(_core.env_aliases())
