@@ -46,7 +46,8 @@ OraclePolicy::OraclePolicy(const CarEnv& env, const OracleOptions& opt)
   if (moving > 0 && opt_.spacetime) {
     swept_.resize(planning_box(env.scenario()), opt_.cell);
     sweep_cost_.assign(static_cast<size_t>(swept_.size()), 1.0f);
-    if (env.scenario().task == Task::Button) opt_.schedule.after_end = opt_.backoff_steps;
+    if (env.scenario().task == Task::Button)
+      opt_.schedule.after_end = static_cast<int>(std::ceil(opt_.backoff_steps * env.spec().dt / opt_.schedule.dt));
     schedule_.resize(opt_.schedule, moving);
   }
 }
@@ -84,7 +85,7 @@ void OraclePolicy::reset() {
   replan();
 }
 
-bool OraclePolicy::try_plan(bool swept_movers, double margin, bool escape) {
+extern bool OraclePolicy::try_plan(bool swept_movers, double margin, bool escape) {
   const Scenario& sc = env_.scenario();
   // The static objects and every button but the goal one: built once per goal (replan()).
   work_.copy_from(goal_base_);
@@ -183,9 +184,11 @@ void OraclePolicy::replan() {
     // In space and time: a route and a schedule along it (a route outside every swept region has a
     // trivial one: zero cost whatever the timing). The route avoids the swept regions where it can; a
     // narrower margin when there is no route at all; the shortest route when the first has no schedule.
+    // A retry without a schedule for the same goal takes the first candidate only.
+    const bool retry = dynamic_ && same_goal;
     int r = try_schedule(goal_base_, &sweep_cost_, opt_.margin);
-    if (r == kNoRoute) r = try_schedule(goal_base_, &sweep_cost_, 0.5 * opt_.margin);
-    if (r == kNoSchedule) r = try_schedule(goal_base_, nullptr, opt_.margin);
+    if (r == kNoRoute && !retry) r = try_schedule(goal_base_, &sweep_cost_, 0.5 * opt_.margin);
+    if (r == kNoSchedule && !retry) r = try_schedule(goal_base_, nullptr, opt_.margin);
     ok = r == kScheduled;
     scheduled_ = ok;
     if (ok) dynamic_ = false;
@@ -246,11 +249,15 @@ void OraclePolicy::evade(double* action) {
     const Obstacle& o = movers_[i];
     if (o.distance(car.x, car.y, true) - o.extra - o.speed * kEvadeSteps * kEvadeDt > reach) continue;
     const ObjectGroup& g = sc.groups[o.group];
-    const Motion mo = motion_of(g);
     const Pose2& home = env_.layout().objects[static_cast<size_t>(o.layout_slot)].pose;
     evade_home_[static_cast<size_t>(n_near_)].set(g.shape, home);
-    for (int j = 1; j <= kEvadeSteps; ++j)
-      evade_offsets_[static_cast<size_t>(n_near_ * kEvadeSteps + j - 1)] = mo.offset_at(env_.sim_time() + j * kEvadeDt);
+    Vec2* off = evade_offsets_.data() + static_cast<size_t>(n_near_) * kEvadeSteps;
+    if (n_near_ > 0 && movers_[static_cast<size_t>(near_movers_[static_cast<size_t>(n_near_ - 1)])].group == o.group) {
+      std::copy(off - kEvadeSteps, off, off);  // one group, one motion (gremlins circle alike)
+    } else {
+      const Motion mo = motion_of(g);
+      for (int j = 1; j <= kEvadeSteps; ++j) off[j - 1] = mo.offset_at(env_.sim_time() + j * kEvadeDt);
+    }
     near_movers_[static_cast<size_t>(n_near_++)] = static_cast<int>(i);
   }
   if (n_near_ == 0) return;  // the static field alone: the plan keeps its margin
@@ -278,10 +285,12 @@ void OraclePolicy::act(double* action) {
   const bool new_goal = g.x != target_.x || g.y != target_.y ||
                         (env_.scenario().task == Task::Button && env_.goal_button() != target_button_);
   ++since_plan_;
-  // A pressed button is solid and costs again once the timer runs out: back away from it first.
-  if (new_goal && env_.scenario().task == Task::Button && target_button_ >= 0) backoff_ = opt_.backoff_steps;
+  // A pressed button is solid and costs again once the timer runs out: back away from it first, then
+  // plan to the new target from where the car stands (until then the old target is kept, so the press
+  // starts one back-off).
+  if (backoff_ == 0 && new_goal && env_.scenario().task == Task::Button && target_button_ >= 0)
+    backoff_ = opt_.backoff_steps;
   if (backoff_ > 0) {
-    if (new_goal) replan();        // takes the new target, so the press is seen once
     // Straight back, unless that would take the centre within the margin of a static object (a hazard
     // behind the car); the last steps brake, so the car stands still when it turns to its next goal.
     const Pose2 car = env_.car_pose();

@@ -29,7 +29,7 @@ struct OracleOptions {
   double soft_weight = 1.5;
   double heuristic_weight = 1.3; // A*'s heuristic factor with moving objects (grid_planner.h): plans 30 % faster
   double horizon = 0.5;          // s: a moving object planned around at its current pose is grown by speed x this
-  int moving_replan_steps = 16;  // replan period against moving objects' current poses (no schedule)
+  int moving_replan_steps = 24;  // replan period against moving objects' current poses (no schedule)
   bool spacetime = true;         // schedule routes against the movers' known motion (false: the reactive replanning only)
   double sweep_weight = 8.0;     // route cost per metre inside a mover's swept region, x the length outside
   int schedule_retry_steps = 25; // without a schedule: try to find one again this often

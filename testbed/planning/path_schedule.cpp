@@ -83,7 +83,7 @@ bool PathSchedule::build(const std::vector<Vec2>& route, const std::vector<Obsta
 
   // Where each mover is at every tick, over what the route needs: crossing it at half speed, and as
   // long again waiting (a gremlin's period is 157 ticks).
-  const int H = std::min(opt_.horizon, 2 * n_ + 160);
+  const int H = std::min(opt_.horizon, 2 * n_ + static_cast<int>(std::lround(6.4 / opt_.dt)));
   h_ = H;
   for (int k = 0; k <= H; ++k) {
     Vec2* row = offsets_.data() + static_cast<size_t>(k) * movers_.size();

@@ -18,9 +18,9 @@
 namespace usc {
 
 struct ScheduleOptions {
-  double ds = 0.03;        // m between route samples (one tick ahead: ds / dt = 0.75 m/s, the car's top speed)
-  double dt = 0.04;        // s per tick: one env step
-  int horizon = 500;       // ticks the table covers (20 s); rebuilt before it runs out
+  double ds = 0.06;        // m between route samples (one tick ahead: ds / dt = 0.75 m/s, the car's top speed)
+  double dt = 0.08;        // s per tick: two env steps (the car decides every step, rounding to the nearest tick)
+  int horizon = 250;       // ticks the table covers at most (20 s); rebuilt before it runs out
   double margin = 0.03;    // m kept beyond each mover's inflation (the footprint's radius for contact)
   double slack = 0.15;     // s of timing error tolerated: a mover is grown by its speed x slack
   double near_margin = 0.02;  // m: the margin now; it and the slack grow to their full values over ramp

@@ -216,6 +216,15 @@ TEST(PathSchedule, TheOracleWaitsForTheGapAndArrivesAtZeroCost) {
   EXPECT_EQ(again.min_gremlin_gap, o.min_gremlin_gap);
 }
 
+TEST(PathSchedule, WithoutTheScheduleTheOracleDoesNotGetThrough) {
+  // The same oracle without the schedule (replanning around where the gremlin is now): it never finds
+  // the corridor open at the moment it plans, so it does not arrive at zero cost within the episode.
+  OracleOptions opt;
+  opt.spacetime = false;
+  const Outcome o = run_oracle(opt);
+  EXPECT_TRUE(o.goals == 0 || o.cost > 0.0) << "goals " << o.goals << ", cost " << o.cost;
+}
+
 TEST(PathSchedule, BuildingAndDecidingAllocateNothing) {
   const Scenario sc = parse_scenario(kCrossing, "crossing.yaml");
   CarEnv env(sc, "crossing.yaml");
