@@ -82,7 +82,8 @@ endfunction()
 
 # Folders are layers (docs/architecture.md): each library links only the ones below it.
 usc_library(usc_common    common         DEPS nlohmann_json::nlohmann_json)
-usc_library(usc_scenarios scenarios      DEPS usc_common yaml-cpp)
+usc_library(usc_yaml      common/yaml    DEPS usc_common yaml-cpp)  # the located-YAML reader of every YAML input
+usc_library(usc_scenarios scenarios      DEPS usc_yaml)
 include(scenarios/embed.cmake)  # built-in scenario files compiled into usc_scenarios
 usc_library(usc_hazard    testbed/hazard DEPS usc_scenarios fcl Eigen3::Eigen)
 usc_library(usc_env       testbed/core   DEPS usc_common Eigen3::Eigen Threads::Threads)

@@ -136,7 +136,7 @@ void cross_checks(Scenario& s, const Value& root, const std::optional<Value>& ob
       fixed.push_back({s.groups[i].poses[j], s.groups[i].keepout, s.groups[i].name + "[" + std::to_string(j) + "]",
                        &src[i].poses[j]});
   auto warn = [&](const Value& at, const std::string& msg) {
-    if (s.warnings.size() < 20) s.warnings.push_back(located(s.file, at.line(), at.column(), at.path(), msg));
+    if (s.warnings.size() < 20) s.warnings.push_back(at.located(msg));
   };
   for (size_t a = 0; a < fixed.size(); ++a) {
     const auto& f = fixed[a];

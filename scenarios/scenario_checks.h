@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "scenarios/scenario.h"
-#include "scenarios/yaml_reader.h"
+#include "common/yaml/yaml_reader.h"
 
 namespace usc::scenario_detail {
 

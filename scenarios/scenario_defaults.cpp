@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "common/text.h"
-#include "scenarios/yaml_reader.h"
+#include "common/yaml/yaml_reader.h"
 
 namespace usc::scenario_detail {
 

@@ -7,29 +7,29 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "common/yaml/yaml_reader.h"
 #include "scenarios/scenario_parse.h"
-#include "scenarios/yaml_reader.h"
 
 namespace usc {
 
 Scenario parse_scenario(const std::string& text, const std::string& label) {
+  yaml::Errors errors(yaml::Errors::Mode::FirstThrows);  // a scenario stops at its first problem
+  yaml::Document doc(label, errors);
   try {
-    yaml::guard_input(text, label, kMaxScenarioBytes, kMaxScenarioDepth);
-    yaml::guard_events(text, label, kMaxScenarioEvents);  // one document, bounded; see yaml_reader.h
-    const YAML::Node doc = YAML::Load(text);
-    if (doc.IsNull()) throw UscError(located(label, 1, 1, "", "the file is empty (valid: a mapping with at least 'objects')"));
-    YAML::Mark start;  // line 0, column 0 -> printed as 1:1
-    const yaml::Value root(&label, doc, "", start);
-    if (!doc.IsMap()) root.fail("expected a mapping of keys (name, task, placement, agent, objects, ...), got " + root.describe());
+    yaml::guard_input(text, label, kMaxScenarioBytes, kMaxScenarioDepth, "scenario");
+    yaml::guard_events(text, label, kMaxScenarioEvents, "scenario");  // one document, bounded; see yaml_reader.h
+    doc.parse(text, "invalid YAML: ");
+    const yaml::Value root = doc.root();
+    if (root.is_null()) root.fail("the file is empty (valid: a mapping with at least 'objects')");
+    if (!root.node().IsMap())
+      root.fail("expected a mapping of keys (name, task, placement, agent, objects, ...), got " + root.describe());
     return scenario_detail::parse_root(root, label);
   } catch (const UscError&) {
     throw;
   } catch (const YAML::Exception& e) {
-    const bool known = !e.mark.is_null();
-    throw UscError(located(label, known ? e.mark.line + 1 : 0, known ? e.mark.column + 1 : 0, "",
-                           "invalid YAML: " + e.msg));
+    throw UscError(doc.located(e.mark, "", "invalid YAML: " + e.msg));
   } catch (const std::exception& e) {
-    throw UscError(located(label, 0, 0, "", std::string("cannot parse: ") + e.what()));
+    throw UscError(doc.located(YAML::Mark::null_mark(), "", std::string("cannot parse: ") + e.what()));
   }
 }
 

@@ -32,8 +32,7 @@ std::optional<Value> peek(const Value& v, const std::string& key) {
   for (auto it = v.node().begin(); it != v.node().end(); ++it) {
     const YAML::Node k = it->first;
     if (k.IsScalar() && k.Scalar() == key) {
-      const YAML::Node val = it->second;
-      return Value(v.file(), val, v.path() + "." + key, k.Mark());
+      return v.child(it->second, v.path() + "." + key, k.Mark());
     }
   }
   return std::nullopt;
@@ -43,9 +42,7 @@ Value required_dispatch(const Value& v, const std::string& key, const std::vecto
                         const char* what) {
   if (!v.node().IsMap()) v.fail(std::string("expected a mapping with '") + key + "' (" + what + "), got " + v.describe());
   auto k = peek(v, key);
-  if (!k)
-    throw UscError(located(*v.file(), v.line(), v.column(), v.path() + "." + key,
-                           "missing required field (valid: " + join(choices) + ")"));
+  if (!k) v.renamed(v.path() + "." + key).fail("missing required field (valid: " + join(choices) + ")");
   return *k;
 }
 

@@ -10,7 +10,7 @@
 #include "common/error.h"
 #include "common/scenario_file_id.h"
 #include "common/text.h"
-#include "scenarios/yaml_reader.h"
+#include "common/yaml/yaml_reader.h"
 
 namespace usc {
 namespace {
@@ -35,7 +35,7 @@ std::vector<std::string> parse_sets(const Value& v, std::vector<int>& lines) {
   std::set<std::string> seen;
   for (const auto& kv : v.node()) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
-    const Value item(v.file(), kv.second, v.path() + "." + key, kv.first.Mark());
+    const Value item = v.child(kv.second, v.path() + "." + key, kv.first.Mark());
     if (key.empty()) item.fail("setting names must be plain text");
     if (!seen.insert(key).second) item.fail("set twice");
     std::string text;
@@ -94,7 +94,7 @@ GridSpec parse_root(const Value& root, const std::string& file) {
     if (!vv.node().IsMap()) vv.fail("expected a mapping of named variants, got " + vv.describe());
     for (const auto& kv : vv.node()) {
       const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : "";
-      const Value item(&file, kv.second, "variants." + name, kv.first.Mark());
+      const Value item = vv.child(kv.second, "variants." + name, kv.first.Mark());
       if (name.empty() || name.find_first_of(" ,/\\\"'") != std::string::npos)
         item.fail("a variant name is plain text without spaces, commas, slashes or quotes");
       if (std::find(kAgents.begin(), kAgents.end(), name) != kAgents.end())
@@ -127,20 +127,20 @@ GridSpec parse_root(const Value& root, const std::string& file) {
 }  // namespace
 
 GridSpec parse_grid(const std::string& text, const std::string& file) {
+  yaml::Errors errors(yaml::Errors::Mode::FirstThrows);  // a grid stops at its first problem
+  yaml::Document doc(file, errors);
   try {
-    yaml::guard_input(text, file, kMaxGridBytes, 32);
-    yaml::guard_events(text, file, 200000);
-    const YAML::Node doc = YAML::Load(text);
-    const YAML::Mark start;
-    const Value root(&file, doc, "", start);
-    if (!doc.IsMap()) root.fail("expected a mapping (name, envs, agents, seeds, steps, set, variants, eval, costmap), got " +
+    yaml::guard_input(text, file, kMaxGridBytes, 32, "grid");
+    yaml::guard_events(text, file, 200000, "grid");
+    doc.parse(text, "invalid YAML: ");
+    const Value root = doc.root();
+    if (!root.node().IsMap()) root.fail("expected a mapping (name, envs, agents, seeds, steps, set, variants, eval, costmap), got " +
                                 root.describe());
     return parse_root(root, file);
   } catch (const UscError&) {
     throw;
   } catch (const YAML::Exception& e) {
-    const bool known = !e.mark.is_null();
-    throw UscError(located(file, known ? e.mark.line + 1 : 0, known ? e.mark.column + 1 : 0, "", "invalid YAML: " + e.msg));
+    throw UscError(doc.located(e.mark, "", "invalid YAML: " + e.msg));
   }
 }
 

@@ -1,5 +1,5 @@
-// Typed, located access to YAML nodes (yaml_reader.h).
-#include "scenarios/yaml_reader.h"
+// The located-YAML reader (yaml_reader.h): input guards, errors, documents, values, checked maps.
+#include "common/yaml/yaml_reader.h"
 
 #include <yaml-cpp/eventhandler.h>
 
@@ -12,12 +12,33 @@
 namespace usc::yaml {
 
 // ---------------------------------------------------------------------------------------------
+// Errors
+
+void Errors::add(std::string message) {
+  if (mode_ == Mode::FirstThrows) throw UscError(message);
+  messages.push_back(std::move(message));
+}
+
+void Errors::add(const std::string& file, int line, int column, const std::string& field, const std::string& problem) {
+  add(usc::located(file, line, column, field, problem));
+}
+
+void Errors::throw_if_any() const {
+  if (messages.empty()) return;
+  std::string msg = messages.front();
+  if (messages.size() > 1) msg += " (and " + std::to_string(messages.size() - 1) + " more problem" +
+                                  (messages.size() > 2 ? "s" : "") + ")";
+  throw UscError(msg);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Input guard
 
-void guard_input(const std::string& text, const std::string& file, size_t max_bytes, int max_depth) {
+void guard_input(const std::string& text, const std::string& file, size_t max_bytes, int max_depth,
+                 const std::string& what) {
   if (text.size() > max_bytes)
     throw UscError(located(file, 0, 0, "", "file is " + std::to_string(text.size()) + " bytes, more than the " +
-                                               std::to_string(max_bytes) + " a scenario may have"));
+                                               std::to_string(max_bytes) + " a " + what + " may have"));
   // Nesting estimate, scanned line by line: open flow brackets carried across lines, plus the
   // stack of increasing indentations, plus block indicators ("- ", "? ", ": ") at the start of
   // a line. Quotes are skipped so brackets inside strings do not count.
@@ -27,7 +48,7 @@ void guard_input(const std::string& text, const std::string& file, size_t max_by
   auto fail = [&](size_t ln) {
     throw UscError(located(file, static_cast<int>(ln), 1, "",
                            "nesting is deeper than " + std::to_string(max_depth) +
-                               " levels; a scenario needs only a few"));
+                               " levels; a " + what + " needs only a few"));
   };
   while (i < text.size()) {
     size_t end = text.find('\n', i);
@@ -75,11 +96,12 @@ namespace {
 // Counts parser events; throws at a second document or past the limit.
 class EventGuard : public YAML::EventHandler {
  public:
-  EventGuard(const std::string& file, long max_events) : file_(file), max_(max_events) {}
+  EventGuard(const std::string& file, long max_events, const std::string& what)
+      : file_(file), what_(what), max_(max_events) {}
   void OnDocumentStart(const YAML::Mark& m) override {
     if (++docs_ > 1)
       throw UscError(located(file_, m.line + 1, m.column + 1, "",
-                             "a second YAML document (valid: exactly one document per scenario file)"));
+                             "a second YAML document (valid: exactly one document per " + what_ + " file)"));
     tick(m);
   }
   void OnDocumentEnd() override {}
@@ -98,16 +120,17 @@ class EventGuard : public YAML::EventHandler {
                              "more than " + std::to_string(max_) + " YAML nodes (a stray ',' outside [...] can cause this)"));
   }
   const std::string& file_;
+  const std::string& what_;
   long max_;
   long events_ = 0;
   int docs_ = 0;
 };
 }  // namespace
 
-void guard_events(const std::string& text, const std::string& file, long max_events) {
+void guard_events(const std::string& text, const std::string& file, long max_events, const std::string& what) {
   std::istringstream in(text);
   YAML::Parser parser(in);
-  EventGuard guard(file, max_events);
+  EventGuard guard(file, max_events, what);
   while (parser.HandleNextDocument(guard)) {
   }
 }
@@ -139,15 +162,30 @@ size_t hint_distance(const std::string& a, const std::string& b) {
 }
 }  // namespace
 
-Value::Value(const std::string* file, YAML::Node node, std::string path, YAML::Mark fallback)
-    : file_(file), node_(std::move(node)), path_(std::move(path)), mark_(mark_of(node_, fallback)) {}
+Value::Value(const Document* doc, YAML::Node node, std::string path, YAML::Mark fallback)
+    : doc_(doc), node_(std::move(node)), path_(std::move(path)), mark_(mark_of(node_, fallback)) {}
 
+const std::string& Value::file() const { return doc_->file(); }
 int Value::line() const { return mark_.is_null() ? 0 : mark_.line + 1; }
 int Value::column() const { return mark_.is_null() ? 0 : mark_.column + 1; }
 
-void Value::fail(const std::string& problem) const {
-  throw UscError(located(*file_, line(), column(), path_, problem));
+Value Value::child(YAML::Node node, std::string path, YAML::Mark fallback) const {
+  return Value(doc_, std::move(node), std::move(path), fallback);
 }
+
+Value Value::renamed(std::string path) const {
+  Value v = *this;
+  v.path_ = std::move(path);
+  return v;
+}
+
+std::string Value::located(const std::string& problem) const {
+  return usc::located(doc_->file(), line(), column(), path_, problem);
+}
+
+void Value::fail(const std::string& problem) const { throw UscError(located(problem)); }
+
+void Value::report(const std::string& problem) const { doc_->errors().add(located(problem)); }
 
 std::string Value::describe() const {
   switch (node_.Type()) {
@@ -216,13 +254,32 @@ std::vector<Value> Value::items(size_t min_n, size_t max_n) const {
   std::vector<Value> out;
   out.reserve(n);
   for (size_t i = 0; i < n; ++i)
-    out.emplace_back(file_, node_[i], path_ + "[" + std::to_string(i) + "]", mark_);
+    out.emplace_back(doc_, node_[i], path_ + "[" + std::to_string(i) + "]", mark_);
   return out;
 }
 
 std::vector<double> Value::numbers(size_t min_n, size_t max_n, const Range& r) const {
   std::vector<double> out;
   for (const auto& v : items(min_n, max_n)) out.push_back(v.number(r));
+  return out;
+}
+
+std::vector<Value::Entry> Value::entries() const {
+  std::vector<Entry> out;
+  if (!node_.IsMap()) return out;
+  out.reserve(node_.size());
+  const std::string prefix = path_.empty() ? "" : path_ + ".";
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    // Copies: the iterator's pair is a temporary proxy, references into it would dangle.
+    const YAML::Node k = it->first;
+    const YAML::Node v = it->second;
+    const bool plain = k.IsScalar();
+    std::string name = plain ? k.Scalar() : std::string("?");
+    std::string path = prefix + name;
+    Value key(doc_, k, path, YAML::Mark::null_mark());
+    Value value(doc_, v, std::move(path), mark_of(k, YAML::Mark::null_mark()));
+    out.push_back(Entry{std::move(name), plain, std::move(key), std::move(value)});
+  }
   return out;
 }
 
@@ -239,10 +296,10 @@ Map::Map(const Value& v, const std::vector<std::string>& allowed,
     // Copies: the iterator's pair is a temporary proxy, references into it would dangle.
     const YAML::Node k = it->first;
     const YAML::Node val = it->second;
-    Value key(v.file(), k, v.path(), YAML::Mark::null_mark());
+    const Value key = v.child(k, v.path(), YAML::Mark::null_mark());
     if (!k.IsScalar()) key.fail("a key must be a plain name, got " + key.describe() + " (valid: " + join(allowed) + ")");
     const std::string name = k.Scalar();
-    Value at_key(v.file(), k, prefix + name, YAML::Mark::null_mark());
+    const Value at_key = v.child(k, prefix + name, YAML::Mark::null_mark());
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       for (const auto& [fk, why] : foreign)
         if (fk == name) at_key.fail("not valid here: " + why + " (valid: " + join(allowed) + ")");
@@ -252,13 +309,12 @@ Map::Map(const Value& v, const std::vector<std::string>& allowed,
         const size_t d = hint_distance(name, a);
         if (d < best) { best = d; hint = "; did you mean '" + a + "'?"; }
       }
-      Value shown(v.file(), k, prefix + printable(name), YAML::Mark::null_mark());
-      shown.fail("unknown key" + hint + " (valid: " + join(allowed) + ")");
+      v.child(k, prefix + printable(name), YAML::Mark::null_mark()).fail("unknown key" + hint + " (valid: " + join(allowed) + ")");
     }
     for (const auto& e : entries_)
       if (e.first == name)
         at_key.fail("duplicate key (first given at line " + std::to_string(e.second.line()) + ")");
-    entries_.emplace_back(name, Value(v.file(), val, prefix + name, mark_of(k, YAML::Mark::null_mark())));
+    entries_.emplace_back(name, v.child(val, prefix + name, mark_of(k, YAML::Mark::null_mark())));
   }
 }
 
@@ -277,8 +333,35 @@ Value Map::get(const std::string& key) const {
 Value Map::require(const std::string& key) const {
   for (const auto& e : entries_)
     if (e.first == key) return e.second;
-  const std::string p = self_.path().empty() ? key : self_.path() + "." + key;
-  throw UscError(located(*self_.file(), self_.line(), self_.column(), p, "missing required field"));
+  self_.renamed(self_.path().empty() ? key : self_.path() + "." + key).fail("missing required field");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Document
+
+bool Document::parse(const std::string& text, const std::string& syntax_prefix) {
+  try {
+    root_ = YAML::Load(text);
+    return true;
+  } catch (const YAML::Exception& e) {  // ParserException and DeepRecursion carry the position
+    root_ = YAML::Node();
+    report(e.mark, "", syntax_prefix + e.msg);
+    return false;
+  }
+}
+
+Value Document::root() const {
+  const YAML::Mark start;  // line 0, column 0 -> printed as 1:1
+  return Value(this, root_, "", start);
+}
+
+std::string Document::located(const YAML::Mark& mark, const std::string& field, const std::string& problem) const {
+  const bool known = !mark.is_null();
+  return usc::located(file_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0, field, problem);
+}
+
+void Document::report(const YAML::Mark& mark, const std::string& field, const std::string& problem) const {
+  errors_->add(located(mark, field, problem));
 }
 
 }  // namespace usc::yaml
