@@ -96,7 +96,7 @@ usc_library(usc_nn        agents/nn      DEPS usc_common Eigen3::Eigen)
 target_compile_definitions(usc_nn PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=4194304)
 usc_library(usc_agents    agents         DEPS usc_nn)
 usc_library(usc_metrics   metrics        DEPS usc_car usc_planning PkgConfig::CAIRO)
-usc_library(usc_config    train/config   DEPS usc_agents yaml-cpp)
+usc_library(usc_config    train/config   DEPS usc_agents usc_yaml)
 usc_library(usc_train     train          DEPS usc_testbed usc_config usc_metrics)
 usc_library(usc_sweep     sweep          DEPS usc_train)    # grids and their runs: local pool, Slurm
 usc_library(usc_report    report         DEPS usc_sweep)    # tables, plots, the paper's and the field's figures

@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
-#include "common/error.h"
 #include "common/scalars.h"
 #include "common/scenario_file_id.h"
 #include "common/text.h"
+#include "common/yaml/yaml_reader.h"
 
 namespace usc {
 namespace {
@@ -36,21 +37,13 @@ std::string parse_node(const Setting& f, const YAML::Node& n, bool apply) {
   return parse_setting(f, n.Scalar(), apply);
 }
 
-int line_of(const YAML::Mark& m) { return m.is_null() ? 0 : m.line + 1; }
-int col_of(const YAML::Mark& m) { return m.is_null() ? 0 : m.column + 1; }
-
-// Walks a map below `prefix` ("train", "agent", or deeper for dotted names).
-void apply_map(const ConfigSchema& schema, const YAML::Node& map, const std::string& prefix,
-               const std::string& filename, bool apply, ConfigErrors& errors, std::set<std::string>* seen) {
+// Walks a map below `prefix` ("train", "agent", or deeper for dotted names): `map` is at path `prefix`.
+void apply_map(const ConfigSchema& schema, const yaml::Value& map, bool apply, std::set<std::string>* seen) {
   std::set<std::string> keys_here;
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    const YAML::Node kn = it->first;   // copies: it-> returns a temporary proxy
-    const YAML::Node vn = it->second;
-    const std::string name = kn.IsScalar() ? kn.Scalar() : std::string("?");
-    const std::string key = prefix + "." + name;
-    const YAML::Mark m = kn.Mark();
-    if (!keys_here.insert(name).second) {
-      errors.messages.push_back(located(filename, line_of(m), col_of(m), key, "duplicate key"));
+  for (const yaml::Value::Entry& e : map.entries()) {
+    const std::string& key = e.key.path();  // prefix.name
+    if (!keys_here.insert(e.name).second) {
+      e.key.report("duplicate key");
       continue;
     }
     const Setting* f = schema.find(key);
@@ -58,63 +51,45 @@ void apply_map(const ConfigSchema& schema, const YAML::Node& map, const std::str
       // A map may open a deeper level of a dotted name ("agent: {usc: {top_n: 8}}").
       bool deeper = false;
       for (const auto& k : schema.keys_in("")) if (k.rfind(key + ".", 0) == 0) { deeper = true; break; }
-      if (deeper && vn.IsMap()) { apply_map(schema, vn, key, filename, apply, errors, seen); continue; }
-      errors.messages.push_back(located(filename, line_of(m), col_of(m), key, schema.unknown_key_problem(key)));
+      if (deeper && e.value.node().IsMap()) { apply_map(schema, e.value, apply, seen); continue; }
+      e.key.report(schema.unknown_key_problem(key));
       continue;
     }
-    const std::string problem = parse_node(*f, vn, apply);
-    if (!problem.empty()) {
-      const YAML::Mark vm = vn.Mark().is_null() ? m : vn.Mark();
-      errors.messages.push_back(located(filename, line_of(vm), col_of(vm), key, problem));
-    } else if (apply && seen) {
-      seen->insert(key);
-    }
+    const std::string problem = parse_node(*f, e.value.node(), apply);
+    if (!problem.empty()) e.value.report(problem);  // at the value, or at the key when it has no position
+    else if (apply && seen) seen->insert(key);
   }
 }
 
-// One section ("defaults" or an env id): a map of groups.
-void apply_section(const ConfigSchema& schema, const YAML::Node& section, const std::string& section_name,
-                   const std::string& filename, bool apply, ConfigErrors& errors, std::set<std::string>* seen) {
-  if (section.IsNull()) return;  // an empty section is fine
-  if (!section.IsMap()) {
-    const YAML::Mark m = section.Mark();
-    errors.messages.push_back(located(filename, line_of(m), col_of(m), section_name,
-                                      "expected a map of groups (valid: " + join(schema.groups()) + ")"));
+// One section ("defaults" or an env id): a map of groups. `section` is at path `section_name`.
+void apply_section(const ConfigSchema& schema, const yaml::Value& section, bool apply, std::set<std::string>* seen) {
+  if (section.is_null()) return;  // an empty section is fine
+  if (!section.node().IsMap()) {
+    section.report("expected a map of groups (valid: " + join(schema.groups()) + ")");
     return;
   }
   const auto groups = schema.groups();
   std::set<std::string> seen_groups;
-  for (auto it = section.begin(); it != section.end(); ++it) {
-    const std::string g = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
-    const YAML::Mark m = it->first.Mark();
+  for (const yaml::Value::Entry& e : section.entries()) {  // e.key is at "section.group"
+    const std::string& g = e.name;
     if (std::find(groups.begin(), groups.end(), g) == groups.end()) {
-      errors.messages.push_back(located(filename, line_of(m), col_of(m), section_name + "." + g,
-                                        "unknown group (valid: " + join(groups) + ")"));
+      e.key.report("unknown group (valid: " + join(groups) + ")");
       continue;
     }
     if (!seen_groups.insert(g).second) {
-      errors.messages.push_back(located(filename, line_of(m), col_of(m), section_name + "." + g, "duplicate group"));
+      e.key.report("duplicate group");
       continue;
     }
-    if (it->second.IsNull()) continue;
-    if (!it->second.IsMap()) {
-      errors.messages.push_back(located(filename, line_of(m), col_of(m), g, "expected a map of keys (valid: " +
-                                        join(schema.keys_in(g)) + ")"));
+    if (e.value.is_null()) continue;
+    if (!e.value.node().IsMap()) {
+      e.key.renamed(g).report("expected a map of keys (valid: " + join(schema.keys_in(g)) + ")");
       continue;
     }
-    apply_map(schema, it->second, g, filename, apply, errors, seen);
+    apply_map(schema, e.value.renamed(g), apply, seen);  // keys are "group.name", whatever the section
   }
 }
 
 }  // namespace
-
-void ConfigErrors::throw_if_any() const {
-  if (messages.empty()) return;
-  std::string msg = messages.front();
-  if (messages.size() > 1) msg += " (and " + std::to_string(messages.size() - 1) + " more problem" +
-                                  (messages.size() > 2 ? "s" : "") + ")";
-  throw UscError(msg);
-}
 
 std::string parse_yaml_value(const Setting& f, const std::string& yaml_text, bool apply) {
   YAML::Node n;
@@ -138,20 +113,20 @@ nlohmann::json config_to_json(const ConfigSchema& schema) {
 void apply_json_config(const ConfigSchema& schema, const nlohmann::json& j, const std::string& file,
                        ConfigErrors& errors, std::set<std::string>* explicitly_set) {
   if (!j.is_object()) {
-    errors.messages.push_back(located(file, 0, 0, "config", "expected an object of groups"));
+    errors.add(file, 0, 0, "config", "expected an object of groups");
     return;
   }
   for (auto g = j.begin(); g != j.end(); ++g) {
     if (!g.value().is_object()) {
-      errors.messages.push_back(located(file, 0, 0, g.key(), "expected an object of keys"));
+      errors.add(file, 0, 0, g.key(), "expected an object of keys");
       continue;
     }
     for (auto k = g.value().begin(); k != g.value().end(); ++k) {
       const std::string key = g.key() + "." + k.key();
       const Setting* f = schema.find(key);
-      if (!f) { errors.messages.push_back(located(file, 0, 0, key, schema.unknown_key_problem(key))); continue; }
+      if (!f) { errors.add(file, 0, 0, key, schema.unknown_key_problem(key)); continue; }
       const std::string problem = parse_yaml_value(*f, k.value().dump(), true);
-      if (!problem.empty()) errors.messages.push_back(located(file, 0, 0, key, problem));
+      if (!problem.empty()) errors.add(file, 0, 0, key, problem);
       else if (explicitly_set) explicitly_set->insert(key);
     }
   }
@@ -180,46 +155,39 @@ static bool path_section_applies(const std::string& section, const std::string& 
 void apply_yaml_config(const ConfigSchema& schema, const std::string& text, const std::string& filename,
                        const std::string& env_id, const std::vector<std::string>& valid_sections,
                        ConfigErrors& errors, std::set<std::string>* explicitly_set) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {  // ParserException and DeepRecursion carry the position
-    errors.messages.push_back(located(filename, line_of(e.mark), col_of(e.mark), "", "YAML syntax error: " + e.msg));
-    return;
-  }
-  if (root.IsNull()) return;  // an empty file changes nothing
-  if (!root.IsMap()) {
-    errors.messages.push_back(located(filename, line_of(root.Mark()), col_of(root.Mark()), "",
-                                      "expected a map with a `defaults:` section and per-env sections"));
+  yaml::Document doc(filename, errors);
+  if (!doc.parse(text, "YAML syntax error: ")) return;
+  const yaml::Value root = doc.root();
+  if (root.is_null()) return;  // an empty file changes nothing
+  if (!root.node().IsMap()) {
+    root.report("expected a map with a `defaults:` section and per-env sections");
     return;
   }
   std::vector<std::string> valid = {"defaults"};
   valid.insert(valid.end(), valid_sections.begin(), valid_sections.end());
   // Validate everything in file order; apply defaults before the env's own section.
   std::set<std::string> names;
-  YAML::Node defaults, own;
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    const std::string name = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
-    const YAML::Mark m = it->first.Mark();
+  std::optional<yaml::Value> defaults, own;
+  for (const yaml::Value::Entry& e : root.entries()) {
+    const std::string& name = e.name;
     if (!names.insert(name).second) {
-      errors.messages.push_back(located(filename, line_of(m), col_of(m), name, "duplicate section"));
+      e.key.report("duplicate section");
       continue;
     }
     const bool is_path = is_scenario_file_id(name);
     if (std::find(valid.begin(), valid.end(), name) == valid.end() && !is_path) {
-      errors.messages.push_back(located(filename, line_of(m), col_of(m), name,
-                                        "unknown section: not `defaults` nor an env id (valid: " + join(valid) + ")"));
+      e.key.report("unknown section: not `defaults` nor an env id (valid: " + join(valid) + ")");
       continue;
     }
     std::string problem;
-    if (name == "defaults") defaults = it->second;
-    else if (name == env_id && !is_path) own = it->second;
-    else if (is_path && path_section_applies(name, filename, env_id, &problem)) own = it->second;
-    else if (!problem.empty()) errors.messages.push_back(located(filename, line_of(m), col_of(m), name, problem));
-    else apply_section(schema, it->second, name, filename, false, errors, nullptr);  // another env's: check only
+    if (name == "defaults") defaults = e.value;
+    else if (name == env_id && !is_path) own = e.value;
+    else if (is_path && path_section_applies(name, filename, env_id, &problem)) own = e.value;
+    else if (!problem.empty()) e.key.report(problem);
+    else apply_section(schema, e.value, false, nullptr);  // another env's: check only
   }
-  if (defaults.IsDefined()) apply_section(schema, defaults, "defaults", filename, true, errors, explicitly_set);
-  if (own.IsDefined()) apply_section(schema, own, env_id, filename, true, errors, explicitly_set);
+  if (defaults) apply_section(schema, *defaults, true, explicitly_set);
+  if (own) apply_section(schema, own->renamed(env_id), true, explicitly_set);
 }
 
 void apply_set(const ConfigSchema& schema, const std::string& assignment, ConfigErrors& errors,
@@ -227,7 +195,7 @@ void apply_set(const ConfigSchema& schema, const std::string& assignment, Config
   const std::string src = "--set " + assignment;
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    errors.messages.push_back(located(src, 0, 0, "", "expected key=value, e.g. --set agent.batch=64"));
+    errors.add(src, 0, 0, "", "expected key=value, e.g. --set agent.batch=64");
     return;
   }
   std::string key = assignment.substr(0, eq);
@@ -237,14 +205,14 @@ void apply_set(const ConfigSchema& schema, const std::string& assignment, Config
     for (const auto& f : schema.all()) if (without_group(f.key) == key) matches.push_back(f.key);
     if (matches.size() == 1) key = matches.front();
     else if (matches.size() > 1) {
-      errors.messages.push_back(located(src, 0, 0, key, "ambiguous key (valid: " + join(matches) + ")"));
+      errors.add(src, 0, 0, key, "ambiguous key (valid: " + join(matches) + ")");
       return;
     }
   }
   const Setting* f = schema.find(key);
-  if (!f) { errors.messages.push_back(located(src, 0, 0, key, schema.unknown_key_problem(key))); return; }
+  if (!f) { errors.add(src, 0, 0, key, schema.unknown_key_problem(key)); return; }
   const std::string problem = parse_yaml_value(*f, value, true);
-  if (!problem.empty()) errors.messages.push_back(located(src, 0, 0, key, problem));
+  if (!problem.empty()) errors.add(src, 0, 0, key, problem);
   else if (explicitly_set) explicitly_set->insert(key);
 }
 

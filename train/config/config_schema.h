@@ -10,18 +10,15 @@
 #include <vector>
 
 #include "common/settings.h"
+#include "common/yaml/yaml_reader.h"
 
 namespace usc {
 
 using ConfigSchema = SettingsTable;
 
-// Errors found while reading config sources; all are collected, the first is reported.
-struct ConfigErrors {
-  std::vector<std::string> messages;
-  bool empty() const { return messages.empty(); }
-  // Throws UscError with the first message (and how many more there were) when not empty.
-  void throw_if_any() const;
-};
+// Errors found while reading config sources (the located-YAML reader's): all are collected, the first is
+// reported by throw_if_any(), with how many more there were.
+using ConfigErrors = yaml::Errors;
 
 // Parses `yaml_text` (a YAML scalar or flow sequence, as `--set` and config.json give it) for `f`;
 // when `apply`, stores it. Returns the problem, "" when fine.
