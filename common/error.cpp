@@ -5,6 +5,10 @@
 namespace usc {
 
 std::string one_line(const std::string& msg) {
+  // Most messages have no control character: one scan, one copy.
+  bool clean = true;
+  for (unsigned char c : msg) clean &= c >= 0x20 && c != 0x7f;
+  if (clean) return msg;
   std::string out;
   out.reserve(msg.size());
   for (unsigned char c : msg) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include "common/error.h"
 #include "common/text.h"
@@ -25,9 +26,9 @@ std::string range_name(const std::string& key) {
 }
 
 // The key without its group: "usc.refine_n" for "agent.usc.refine_n".
-std::string without_group(const std::string& key) {
+std::string_view without_group(std::string_view key) {
   const size_t dot = key.find('.');
-  return dot == std::string::npos ? key : key.substr(dot + 1);
+  return dot == std::string_view::npos ? key : key.substr(dot + 1);
 }
 
 Setting make(std::string key, K kind, void* p, double lo, double hi, std::string help) {
@@ -225,18 +226,25 @@ const Setting* SettingsTable::find(const std::string& key) const {
   return nullptr;
 }
 
+namespace {
+// "group." starts `key` (no temporary strings: the config parser asks for every key it reads).
+bool in_group(const std::string& key, const std::string& group) {
+  return key.size() > group.size() && key[group.size()] == '.' && key.compare(0, group.size(), group) == 0;
+}
+}  // namespace
+
 std::vector<std::string> SettingsTable::keys_in(const std::string& group) const {
   std::vector<std::string> out;
   for (const auto& s : settings_)
-    if (group.empty() || s.key.rfind(group + ".", 0) == 0) out.push_back(s.key);
+    if (group.empty() || in_group(s.key, group)) out.push_back(s.key);
   return out;
 }
 
 std::vector<std::string> SettingsTable::groups() const {
   std::vector<std::string> out;
   for (const auto& s : settings_) {
-    const std::string g = s.key.substr(0, s.key.find('.'));
-    if (std::find(out.begin(), out.end(), g) == out.end()) out.push_back(g);
+    const std::string_view g = std::string_view(s.key).substr(0, s.key.find('.'));
+    if (std::find(out.begin(), out.end(), g) == out.end()) out.emplace_back(g);
   }
   return out;
 }
@@ -244,26 +252,44 @@ std::vector<std::string> SettingsTable::groups() const {
 std::string SettingsTable::unknown_key_problem(const std::string& key) const {
   for (const auto& [k, why] : reserved_)
     if (k == key) return why;
-  auto valid = keys_in(key.substr(0, key.find('.')));
-  if (valid.empty()) valid = keys_in("");
+  // The keys of its group (every key when the group is unknown), without copying them.
+  const std::string group = key.substr(0, key.find('.'));
+  std::vector<const std::string*> valid;
+  for (const auto& s : settings_)
+    if (in_group(s.key, group)) valid.push_back(&s.key);
+  if (valid.empty())
+    for (const auto& s : settings_) valid.push_back(&s.key);
   // The closest key, by the whole key or by its part after the group; a prefix of 3+ characters
   // ("batch" for "batch_size") counts as close.
-  std::string best;
+  // Only a key within `close` edits is shown, so distances are computed up to close + 1 (edit_distance_capped):
+  // the same hint as the full distances, without the quadratic table for every key.
+  // Within one group ("agent.x" against "agent.y") the two distances are equal: a common prefix changes no
+  // edit distance, so the whole keys are compared only across groups.
+  const std::string* best = nullptr;
   size_t best_d = 1000;
-  const std::string b = without_group(key);
-  for (const auto& k : valid) {
-    const std::string a = without_group(k);
+  const std::string_view b = without_group(key);
+  const size_t close = std::max<size_t>(2, b.size() / 3);
+  for (const std::string* kp : valid) {
+    const std::string& k = *kp;
+    const std::string_view a = without_group(k);
     if (k.size() > 100 || key.size() > 100) continue;  // long keys are never "close": skip the quadratic distance
-    size_t d = std::min(edit_distance(k, key), edit_distance(a, b));
+    const bool same_group = k.size() - a.size() == key.size() - b.size() &&
+                            std::string_view(k).substr(0, k.size() - a.size()) ==
+                                std::string_view(key).substr(0, key.size() - b.size());
+    size_t d = edit_distance_capped(a, b, close);
+    if (!same_group) d = std::min(d, edit_distance_capped(k, key, close));
     if (std::min(a.size(), b.size()) >= 3 && (a.rfind(b, 0) == 0 || b.rfind(a, 0) == 0)) d = std::min<size_t>(d, 1);
     if (d < best_d) {
       best_d = d;
-      best = k;
+      best = kp;
     }
   }
   std::string msg = "unknown key";
-  if (!best.empty() && best_d <= std::max<size_t>(2, b.size() / 3)) msg += " (did you mean " + best + "?)";
-  return msg + " (valid: " + join(valid) + ")";
+  msg.reserve(64 + 24 * valid.size());
+  if (best && !best->empty() && best_d <= close) msg += " (did you mean " + *best + "?)";
+  msg += " (valid: ";
+  for (size_t i = 0; i < valid.size(); ++i) (msg += i ? ", " : "") += *valid[i];  // join(valid)
+  return msg + ")";
 }
 
 }  // namespace usc

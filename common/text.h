@@ -3,6 +3,7 @@
 // untrusted input, plus the edit distance behind the loaders' "did you mean" hints.
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace usc {
@@ -28,5 +29,9 @@ std::string csv_field(const std::string& s);
 
 // Levenshtein distance between a and b (insert, delete, substitute: cost 1 each).
 size_t edit_distance(const std::string& a, const std::string& b);
+// edit_distance(a, b) when it is at most `limit`, else limit + 1: only the band |i - j| <= limit of the table,
+// stopping once a row exceeds the limit (O(limit * length); "did you mean" needs only near keys).
+// Allocates nothing for strings of up to 127 characters.
+size_t edit_distance_capped(std::string_view a, std::string_view b, size_t limit);
 
 }  // namespace usc

@@ -25,10 +25,15 @@ inline void config_input(const uint8_t* data, size_t size) {
   if (size > (1 << 16)) return;  // config files are small; keep each execution fast
   const std::string text(reinterpret_cast<const char*>(data), size);
   const std::string label = "fuzz_config.yaml";
+  // One schema per config, built once: it points into `rc`, which each execution resets to a fresh RunConfig
+  // (building the 60-key table for every input and every --set line was a fifth of the time).
+  static RunConfig rc_file, rc_set;
+  static const ConfigSchema schema_file = make_schema(rc_file), schema_set = make_schema(rc_set);
   expect_clean(label, [&] {
-    RunConfig rc;
+    RunConfig& rc = rc_file;
+    rc = RunConfig();
     rc.agent.algo = Algo::USC;
-    ConfigSchema schema = make_schema(rc);
+    const ConfigSchema& schema = schema_file;
     ConfigErrors errors;
     std::set<std::string> seen;
     apply_yaml_config(schema, text, label, "CarGoal1", sections, errors, &seen);
@@ -45,8 +50,8 @@ inline void config_input(const uint8_t* data, size_t size) {
   for (int n = 0; n < 4 && std::getline(lines, line); ++n) {
     if (line.size() > 256) continue;  // a longer --set is no real input; its "did you mean" costs O(length)
     expect_clean("", [&] {
-      RunConfig rc;
-      ConfigSchema schema = make_schema(rc);
+      rc_set = RunConfig();
+      const ConfigSchema& schema = schema_set;
       ConfigErrors errors;
       apply_set(schema, line, errors);
       for (const auto& m : errors.messages) if (m.empty()) fail("empty --set message", line);

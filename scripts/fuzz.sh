@@ -6,7 +6,8 @@
 # Prints executions per target; exits 1 if any target found a crash, leak or timeout (the input
 # is saved as <build>/fuzz/artifacts/<target>/crash-*, timeout-*, ...). The corpus grows in
 # <build>/fuzz/corpus/<target>/ and is reused by the next run.
-# Environment: USC_FUZZ_BUILD_DIR (default build-fuzz), USC_JOBS (build jobs, default 2),
+# Environment: USC_FUZZ_BUILD_DIR (default build-fuzz), USC_JOBS (build jobs, default 2), USC_FUZZ_RUNS=N
+# (stop each target after N executions, or at the time limit, whichever comes first),
 # USC_FUZZ_TOLERATE=newline (multi-line error messages are counted instead of fatal, so a long run
 # can look past that open finding; see docs/reliability.md).
 set -euo pipefail
@@ -44,11 +45,13 @@ for t in "${TARGETS[@]}"; do
   mkdir -p "$corpus" "$art"
   dict=()
   [ -f "fuzz/${t#fuzz_}.dict" ] && dict=(-dict="fuzz/${t#fuzz_}.dict")
+  runs=()
+  [ -n "${USC_FUZZ_RUNS:-}" ] && runs=(-runs="$USC_FUZZ_RUNS")
   log="$BUILD/fuzz/$t.log"
   echo "== $t: ${SECS}s on $(ls "$seed" | wc -l) seed files + $(ls "$corpus" | wc -l) corpus inputs"
   start=$(date +%s)
   set +e
-  "$BUILD/fuzz/$t" "$corpus" "$seed" "${dict[@]}" -max_total_time="$SECS" -timeout=10 -rss_limit_mb=2048 \
+  "$BUILD/fuzz/$t" "$corpus" "$seed" "${dict[@]}" "${runs[@]}" -max_total_time="$SECS" -timeout=10 -rss_limit_mb=2048 \
     -max_len=8192 -print_final_stats=1 -artifact_prefix="$art/" > "$log" 2>&1
   rc=$?
   set -e

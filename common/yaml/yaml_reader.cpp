@@ -155,10 +155,11 @@ std::string last_segment(const std::string& path) {
 // A quoted scalar is a string, never a number or a boolean ("0.4" stays text).
 bool is_quoted(const YAML::Node& n) { return n.Tag() == "!"; }
 
-// Long strings are never "close": skip the quadratic distance for them.
+// Long strings are never "close": skip the distance for them. A hint needs a distance below 3, so the
+// distance is computed only up to 3 (edit_distance_capped).
 size_t hint_distance(const std::string& a, const std::string& b) {
   if (a.size() > 40 || b.size() > 40) return 100;
-  return usc::edit_distance(a, b);
+  return usc::edit_distance_capped(a, b, 2);
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <limits>
+#include <vector>
 
 #include "common/text.h"
 
@@ -60,6 +61,20 @@ TEST(EditDistance, CountsInsertDeleteSubstitute) {
   EXPECT_EQ(edit_distance("step", "steps"), 1u);
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);
+}
+
+// The capped distance is the exact one up to the limit and limit + 1 beyond, on every pair of a set of strings
+// with shared prefixes, suffixes, repeats and empty ones (the band's edges and the early stop both matter).
+TEST(EditDistance, CappedIsExactUpToTheLimit) {
+  const std::vector<std::string> words = {"", "a", "ab", "ba", "steps", "stepz", "step", "seed", "train.steps",
+                                          "agent.batch", "batch", "batch_size", "kitten", "sitting", "aaaaaaaa",
+                                          "aaaabaaa", "abcdefghijklmnop", "ponmlkjihgfedcba", "xabcdefghijklmno"};
+  for (const auto& a : words)
+    for (const auto& b : words)
+      for (size_t limit : {0u, 1u, 2u, 3u, 5u, 8u, 20u}) {
+        const size_t d = edit_distance(a, b);
+        EXPECT_EQ(edit_distance_capped(a, b, limit), d <= limit ? d : limit + 1) << a << " / " << b << " / " << limit;
+      }
 }
 
 TEST(Text, CsvFieldQuotesOnlyWhatNeedsIt) {

@@ -39,10 +39,13 @@ std::string parse_node(const Setting& f, const YAML::Node& n, bool apply) {
 
 // Walks a map below `prefix` ("train", "agent", or deeper for dotted names): `map` is at path `prefix`.
 void apply_map(const ConfigSchema& schema, const yaml::Value& map, bool apply, std::set<std::string>* seen) {
-  std::set<std::string> keys_here;
-  for (const yaml::Value::Entry& e : map.entries()) {
+  const std::vector<yaml::Value::Entry> entries = map.entries();
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const yaml::Value::Entry& e = entries[i];
     const std::string& key = e.key.path();  // prefix.name
-    if (!keys_here.insert(e.name).second) {
+    bool duplicate = false;  // a few dozen keys at most: a scan, no set
+    for (size_t j = 0; j < i && !duplicate; ++j) duplicate = entries[j].name == e.name;
+    if (duplicate) {
       e.key.report("duplicate key");
       continue;
     }
@@ -50,7 +53,11 @@ void apply_map(const ConfigSchema& schema, const yaml::Value& map, bool apply, s
     if (!f) {
       // A map may open a deeper level of a dotted name ("agent: {usc: {top_n: 8}}").
       bool deeper = false;
-      for (const auto& k : schema.keys_in("")) if (k.rfind(key + ".", 0) == 0) { deeper = true; break; }
+      for (const Setting& s : schema.all())
+        if (s.key.size() > key.size() && s.key[key.size()] == '.' && s.key.compare(0, key.size(), key) == 0) {
+          deeper = true;
+          break;
+        }
       if (deeper && e.value.node().IsMap()) { apply_map(schema, e.value, apply, seen); continue; }
       e.key.report(schema.unknown_key_problem(key));
       continue;
