@@ -73,21 +73,28 @@ void sample_layout_into(const Scenario& s, Rng& rng, Layout& out, PlacementStats
 
   if (stats) *stats = PlacementStats{};
   int furthest = -2;  // the object at which the best attempt stopped (-1: the agent)
-  for (int attempt = 0; attempt < kMaxLayouts; ++attempt) {
+  long long checks = 0;
+  int attempts = 0;
+  for (int attempt = 0; attempt < kMaxLayouts && checks <= kMaxPlacementChecks; ++attempt) {
+    attempts = attempt + 1;
     if (stats) stats->layouts = attempt + 1;
 
     // Draws a position for object idx (-1: agent) clear of everything placed so far.
     auto place = [&](int idx, double k, Pose2& p) {
       const double x0 = e.xmin + k, x1 = e.xmax - k, y0 = e.ymin + k, y1 = e.ymax - k;
-      for (int d = 0; d < kDrawsPerObject; ++d) {
+      for (int d = 0; d < kDrawsPerObject && checks <= kMaxPlacementChecks; ++d) {
         const double x = rng.uniform(x0, x1);
         const double y = rng.uniform(y0, y1);
         if (stats) ++stats->draws;
         bool ok = idx < 0 || clear_of(x, y, k, out.agent.x, out.agent.y, s.agent_keepout);
+        checks += idx >= 0;
         for (int j = 0; ok && j < n; ++j) {
           if (j == idx) continue;
           const auto& o = out.objects[j];
-          if (j < idx || is_fixed(s, o)) ok = clear_of(x, y, k, o.pose.x, o.pose.y, keepout_of(s, o));
+          if (j < idx || is_fixed(s, o)) {
+            ok = clear_of(x, y, k, o.pose.x, o.pose.y, keepout_of(s, o));
+            ++checks;
+          }
         }
         if (ok) {
           p.x = x;
@@ -109,6 +116,7 @@ void sample_layout_into(const Scenario& s, Rng& rng, Layout& out, PlacementStats
       if (!place(i, keepout_of(s, o), o.pose)) { stopped = i; break; }
       o.pose.yaw = s.groups[o.group].random_yaw ? rng.uniform(0.0, kTwoPi) : 0.0;
     }
+    if (stats) stats->checks = checks;
     if (stopped == n) return;
     if (stopped > furthest) furthest = stopped;
   }
@@ -117,9 +125,13 @@ void sample_layout_into(const Scenario& s, Rng& rng, Layout& out, PlacementStats
   const int position = furthest + (agent_fixed ? 1 : 2);
   const int total = n + (agent_fixed ? 0 : 1);
   const double k = furthest < 0 ? s.agent_keepout : keepout_of(s, out.objects[furthest]);
+  const std::string tried = checks > kMaxPlacementChecks
+                                ? std::to_string(attempts) + " layouts (stopped after " +
+                                      std::to_string(kMaxPlacementChecks) + " clearance tests)"
+                                : std::to_string(kMaxLayouts) + " layouts";
   fail(s, out, furthest,
        "cannot be placed: no position clear of the objects before it within " + std::to_string(kDrawsPerObject) +
-           " draws, in any of " + std::to_string(kMaxLayouts) + " layouts (it is object " + std::to_string(position) +
+           " draws, in any of " + tried + " (it is object " + std::to_string(position) +
            " of " + std::to_string(total) + " in placement order; keepout " + format_number(k) +
            ", placement extents " + extents_text(e) + "); reduce the counts or keepouts, or enlarge placement.extents");
 }

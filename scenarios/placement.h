@@ -4,7 +4,9 @@
 // Rule: an object with keepout k is drawn with x uniform in [xmin+k, xmax-k] and y uniform in
 // [ymin+k, ymax-k]; the draw is rejected when it is closer than k + k_j to any object j already
 // placed. 100 draws per object; when one object fails, the whole layout restarts, up to 10000
-// layouts, then UscError naming the object and the scenario file.
+// layouts, then UscError naming the object and the scenario file. The attempts also stop, with the same
+// error, after kMaxPlacementChecks clearance tests in all: a crowded level that fails (or needs
+// thousands of restarts) would otherwise take up to 10000 x 100 x n^2 tests (minutes) per reset.
 //
 // Fixed poses (agent pose, ObjectGroup::poses) are placed as given, before anything is sampled,
 // so every sampled object keeps its distance from every fixed one. Fixed poses are not checked
@@ -28,10 +30,15 @@ namespace usc {
 inline constexpr int kDrawsPerObject = 100;    // spec §3
 inline constexpr int kMaxLayouts = 10000;      // spec §3
 inline constexpr int kMaxGoalDraws = 10000;    // spec §3 goal resample
+// Clearance tests over all layout attempts of one sample_layout (under 0.2 s): 250 times what CarGoal2's
+// 25 restarts of its worst seed need, and the bound that keeps a hopeless level from hanging a reset (the
+// fuzzer's finding F8: 122 objects in a 4 m x 4 m arena took all 10000 layouts, 0.9 s, over 10 s under ASan).
+inline constexpr long long kMaxPlacementChecks = 20000000;
 
 struct PlacementStats {
   int layouts = 0;        // layout attempts used (1 = first try succeeded)
   long long draws = 0;    // position draws over all attempts
+  long long checks = 0;   // clearance tests over all attempts (at most kMaxPlacementChecks)
 };
 
 // Samples a layout; throws UscError (naming e.g. "hazards[7]" and scenario.file) on failure.

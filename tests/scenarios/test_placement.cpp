@@ -170,6 +170,32 @@ TEST(Placement, FailureNamesTheObjectAndTheFile) {
   EXPECT_EQ(stats.layouts, kMaxLayouts);
 }
 
+// A level legal by area but hopeless by random placement used to take all 10000 layouts at up to n^2 tests
+// each: 0.9 s for 122 objects, over 10 s under ASan (fuzzer finding F8, fuzz/regressions/scenario/
+// placement_hopeless_crowd_timeout.yaml). The sampler now stops after kMaxPlacementChecks clearance tests.
+TEST(Placement, HopelessLevelStopsAfterTheCheckBudget) {
+  const Scenario s = parse_scenario(
+      "placement: {extents: [-2, -2, 2, 2]}\n"
+      "objects:\n"
+      "  - kind: goal\n"
+      "  - kind: vase\n"
+      "    count: 200\n"
+      "    keepout: 0.15\n",
+      "crowd.yaml");
+  Rng rng(3);
+  PlacementStats stats;
+  try {
+    sample_layout(s, rng, &stats);
+    FAIL() << "placed 200 vases at 88% keepout cover";
+  } catch (const UscError& e) {
+    const std::string msg = e.what();
+    EXPECT_TRUE(std::regex_search(msg, std::regex(R"(^crowd\.yaml:4:5: vases\[\d+\]: cannot be placed)"))) << msg;
+    EXPECT_NE(msg.find("layouts (stopped after 20000000 clearance tests)"), std::string::npos) << msg;
+  }
+  EXPECT_LT(stats.layouts, kMaxLayouts);
+  EXPECT_LE(stats.checks, kMaxPlacementChecks + s.total_objects() + 1);
+}
+
 TEST(Placement, AgentThatCannotFitIsNamed) {
   Scenario s = load_builtin_scenario("CarGoal0");
   s.agent_keepout = 1.5;  // loader would reject this; the sampler still explains it
@@ -190,6 +216,8 @@ TEST(Placement, StatsCountAttempts) {
   sample_layout(s, rng, &st);
   EXPECT_GE(st.layouts, 1);
   EXPECT_GE(st.draws, 1 + s.total_objects());
+  EXPECT_GE(st.checks, 1);
+  EXPECT_LE(st.checks, kMaxPlacementChecks);
 }
 
 TEST(GoalResample, RespectsKeepoutsAndExtents) {
