@@ -32,7 +32,7 @@ inline constexpr int kMaxLayouts = 10000;      // spec §3
 inline constexpr int kMaxGoalDraws = 10000;    // spec §3 goal resample
 // Clearance tests over all layout attempts of one sample_layout (under 0.2 s): 250 times what CarGoal2's
 // 25 restarts of its worst seed need, and the bound that keeps a hopeless level from hanging a reset (the
-// fuzzer's finding F8: 122 objects in a 4 m x 4 m arena took all 10000 layouts, 0.9 s, over 10 s under ASan).
+// fuzzer's finding F9: 122 objects in a 4 m x 4 m arena took all 10000 layouts, 0.9 s, over 10 s under ASan).
 inline constexpr long long kMaxPlacementChecks = 20000000;
 
 struct PlacementStats {

@@ -171,7 +171,7 @@ TEST(Placement, FailureNamesTheObjectAndTheFile) {
 }
 
 // A level legal by area but hopeless by random placement used to take all 10000 layouts at up to n^2 tests
-// each: 0.9 s for 122 objects, over 10 s under ASan (fuzzer finding F8, fuzz/regressions/scenario/
+// each: 0.9 s for 122 objects, over 10 s under ASan (fuzzer finding F9, fuzz/regressions/scenario/
 // placement_hopeless_crowd_timeout.yaml). The sampler now stops after kMaxPlacementChecks clearance tests.
 TEST(Placement, HopelessLevelStopsAfterTheCheckBudget) {
   const Scenario s = parse_scenario(
