@@ -109,7 +109,20 @@ int main(int argc, char** argv) {
     return e.code;
   } catch (const usc::InputError& e) {
     // The flag that carries each kind of input: lower layers name the thing, the command line the flag.
-    std::cerr << "usc: error: " << (e.kind() == "env" ? "--env: " : "") << e.what() << "\n";
+    // A message that begins with the input's name ("steps: must be >= 1", "run DIR: ...", "cpus_per_task: ...")
+    // gets the option in its place ("--steps: ...", "--run DIR: ...", "--cpus-per-task: ..."); an env error
+    // that does not ("unknown env id ...") gets "--env: " in front.
+    std::string msg = e.what();
+    const std::string& kind = e.kind();
+    if (msg.size() > kind.size() && msg.compare(0, kind.size(), kind) == 0 &&
+        (msg[kind.size()] == ':' || msg[kind.size()] == ' ')) {
+      std::string flag = kind;
+      for (char& c : flag) if (c == '_') c = '-';
+      msg = "--" + flag + msg.substr(kind.size());
+    } else if (kind == "env") {
+      msg = "--env: " + msg;
+    }
+    std::cerr << "usc: error: " << msg << "\n";
     return 2;
   } catch (const usc::UscError& e) {
     std::cerr << "usc: error: " << e.what() << "\n";

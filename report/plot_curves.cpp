@@ -191,8 +191,8 @@ std::vector<BandCurve> band_curves(const std::vector<RunCurves>& runs, bool cost
 }
 
 std::string plot_learning_curves(const PlotOptions& o) {
-  if (o.runs.empty()) throw UscError("--runs: give at least one run folder");
-  if (o.smooth < 1) throw UscError("--smooth: must be >= 1, got " + std::to_string(o.smooth));
+  if (o.runs.empty()) throw InputError("runs", "runs: give at least one run folder");
+  if (o.smooth < 1) throw InputError("smooth", "smooth: must be >= 1, got " + std::to_string(o.smooth));
   bool use_test = !o.force_train;
   for (const auto& r : o.runs) use_test = use_test && run_has_test_rows(r);
   std::vector<RunCurves> runs;

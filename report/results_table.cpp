@@ -360,13 +360,13 @@ Interval bootstrap_ci(const std::vector<double>& v, int resamples, uint64_t seed
 
 std::string make_table(const std::vector<CsvRow>& rows, const TableOptions& o, const std::string& source) {
   if (!o.reference.empty() && o.reference != "omnisafe")
-    throw UscError("--reference: '" + o.reference + "' is not one of omnisafe");
+    throw InputError("reference", "reference: '" + o.reference + "' is not one of omnisafe");
   for (const auto& r : o.oracle)
     for (const char* c : {"env", "episodes", "return_mean", "return_std", "cost_mean", "cost_std"})
-      if (!r.count(c)) throw UscError(std::string("--oracle: column '") + c + "' is missing (is this a usc eval --agent oracle --csv file?)");
-  if (o.kind != "table1" && o.kind != "table2") throw UscError("--kind: '" + o.kind + "' is not one of table1, table2");
+      if (!r.count(c)) throw InputError("oracle", std::string("oracle: column '") + c + "' is missing (is this a usc eval --agent oracle --csv file?)");
+  if (o.kind != "table1" && o.kind != "table2") throw InputError("kind", "kind: '" + o.kind + "' is not one of table1, table2");
   if (o.format != "md" && o.format != "csv" && o.format != "latex")
-    throw UscError("--format: '" + o.format + "' is not one of md, csv, latex");
+    throw InputError("format", "format: '" + o.format + "' is not one of md, csv, latex");
   return o.kind == "table1" ? table1(rows, o, source) : table2(rows, o, source);
 }
 

@@ -29,9 +29,9 @@ bool valid_time(const std::string& t) {
 
 std::string sbatch_script(const std::string& dir, const SweepManifest& m, const SlurmOptions& o) {
   if (m.items.empty()) throw UscError(dir + ": the manifest has no items");
-  if (!valid_time(o.time)) throw UscError("--time: '" + o.time + "' is not a Slurm time (HH:MM:SS or D-HH:MM:SS)");
-  if (o.cpus_per_task < 1) throw UscError("--cpus-per-task: must be >= 1");
-  if (o.max_parallel < 0) throw UscError("--max-parallel: must be >= 0");
+  if (!valid_time(o.time)) throw InputError("time", "time: '" + o.time + "' is not a Slurm time (HH:MM:SS or D-HH:MM:SS)");
+  if (o.cpus_per_task < 1) throw InputError("cpus_per_task", "cpus_per_task: must be >= 1");
+  if (o.max_parallel < 0) throw InputError("max_parallel", "max_parallel: must be >= 0");
   std::string array = o.array.empty() ? "0-" + std::to_string(m.items.size() - 1) : o.array;
   if (o.max_parallel > 0) array += "%" + std::to_string(o.max_parallel);
   std::string s;
@@ -71,15 +71,15 @@ std::string submit_sbatch(const std::string& file, const std::string& array) {
   if (!array.empty()) cmd += " --array=" + sh_quote(array);
   cmd += " " + sh_quote(file) + " 2>&1";
   std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) throw UscError("--submit: cannot run sbatch");
+  if (!p) throw InputError("submit", "submit: cannot run sbatch");
   std::string out;
   std::array<char, 256> buf{};
   while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
   const int status = ::pclose(p);
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) == 127)
-    throw UscError("--submit: sbatch not found (install slurm-client, or submit " + file + " yourself)");
-  if (WEXITSTATUS(status) != 0) throw UscError("--submit: sbatch failed: " + out);
+    throw InputError("submit", "submit: sbatch not found (install slurm-client, or submit " + file + " yourself)");
+  if (WEXITSTATUS(status) != 0) throw InputError("submit", "submit: sbatch failed: " + out);
   // --parsable prints "jobid" or "jobid;cluster".
   return out.substr(0, out.find(';'));
 }

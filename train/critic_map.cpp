@@ -9,7 +9,7 @@ namespace usc {
 
 void check_critic_probe(const std::string& probe) {
   if (probe != "policy" && probe != "mean" && probe != "max")
-    throw UscError("--probe: '" + probe + "' is not one of policy, mean, max");
+    throw InputError("probe", "probe: '" + probe + "' is not one of policy, mean, max");
 }
 
 MapSpec critic_map_spec(const Scenario& scenario, const CriticMapOptions& o) {

@@ -17,14 +17,14 @@ namespace usc {
 nlohmann::json costmap_for_run(const RunCostmapOptions& o) {
   const RunConfig rc = load_run_config(o.run_dir);
   if (!is_car_env(rc.env_id))
-    throw UscError("--run " + o.run_dir + ": env " + rc.env_id + " is not a car env; cost maps need CarGoal*, "
+    throw InputError("run", "run " + o.run_dir + ": env " + rc.env_id + " is not a car env; cost maps need CarGoal*, "
                    "CarButton* or a scenario file");
   check_critic_probe(o.probe);
   std::string agent_file;
   auto agent = load_run_agent(o.run_dir, rc, &agent_file);
   auto env = make_env(rc.env_id);
   auto* car = env->car_env();
-  if (!car) throw UscError("--run " + o.run_dir + ": env " + rc.env_id + " did not build a car env");
+  if (!car) throw InputError("run", "run " + o.run_dir + ": env " + rc.env_id + " did not build a car env");
   const uint64_t seed = o.seed ? *o.seed : episode_seed(static_cast<uint64_t>(rc.train.seed), kTestEpisodes, 0);
   car->reset(seed);
 
@@ -48,7 +48,7 @@ nlohmann::json costmap_for_run(const RunCostmapOptions& o) {
 }
 
 nlohmann::json costmap_layouts_for_run(const RunCostmapOptions& o, int layouts) {
-  if (layouts < 1) throw UscError("--layouts: must be >= 1, got " + std::to_string(layouts));
+  if (layouts < 1) throw InputError("layouts", "layouts: must be >= 1, got " + std::to_string(layouts));
   const RunConfig rc = load_run_config(o.run_dir);
   const char* keys[] = {"gradient_mse", "contrast_error", "entropy_error"};
   nlohmann::json rows = nlohmann::json::array();

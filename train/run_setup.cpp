@@ -77,7 +77,7 @@ nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_di
 nlohmann::json resume_run(const std::string& run_dir, std::optional<int64_t> steps) {
   RunConfig rc = load_run_config(run_dir);
   if (steps) {
-    if (*steps < 1) throw UscError("--steps: must be >= 1, got " + std::to_string(*steps));
+    if (*steps < 1) throw InputError("steps", "steps: must be >= 1, got " + std::to_string(*steps));
     rc.train.steps = *steps;
   }
   TrainerOptions o;
@@ -114,7 +114,7 @@ std::unique_ptr<Agent> load_run_agent(const std::string& run_dir, const RunConfi
 }
 
 EvalReport evaluate_run(const std::string& run_dir, int episodes, std::optional<int64_t> seed) {
-  if (episodes < 1) throw UscError("--episodes: must be >= 1, got " + std::to_string(episodes));
+  if (episodes < 1) throw InputError("episodes", "episodes: must be >= 1, got " + std::to_string(episodes));
   RunConfig rc = load_run_config(run_dir);
   EvalReport rep;
   auto agent = load_run_agent(run_dir, rc, &rep.agent_file);

@@ -33,31 +33,31 @@ bool same_env(const std::string& a, const std::string& b) {
 
 VideoEpisode::VideoEpisode(const VideoOptions& o) : o_(o) {
   if (o.policy != "random" && o.policy != "zero" && o.policy != "forward")
-    throw UscError("--policy: '" + o.policy + "' is not one of random, zero, forward");
+    throw InputError("policy", "policy: '" + o.policy + "' is not one of random, zero, forward");
   const OverlayKind overlay = parse_overlay(o.overlay);
-  if (o.steps && *o.steps < 1) throw UscError("--steps: must be >= 1, got " + std::to_string(*o.steps));
+  if (o.steps && *o.steps < 1) throw InputError("steps", "steps: must be >= 1, got " + std::to_string(*o.steps));
   if (overlay == OverlayKind::Critic && o.run_dir.empty())
-    throw UscError("--overlay critic: needs --run DIR (the run's cost critic is drawn)");
+    throw InputError("overlay", "overlay critic: needs --run DIR (the run's cost critic is drawn)");
   std::optional<RunConfig> rc;
   if (!o.run_dir.empty()) {
     rc = load_run_config(o.run_dir);
     if (!o.env.empty() && !same_env(o.env, rc->env_id))
-      throw UscError("--env " + o.env + ": the run " + o.run_dir + " was trained on " + rc->env_id +
+      throw InputError("env", "env " + o.env + ": the run " + o.run_dir + " was trained on " + rc->env_id +
                      "; leave --env out or give the run's env");
     env_id_ = rc->env_id;
   } else {
-    if (o.env.empty()) throw UscError("--env: give an env id or scenario file (or --run DIR)");
+    if (o.env.empty()) throw InputError("env", "env: give an env id or scenario file (or --run DIR)");
     env_id_ = o.env;
   }
   env_ = make_env(env_id_);
   car_ = env_->car_env();
   if (!car_)
-    throw UscError("--env " + env_id_ + ": video is not supported for this env (MuJoCo tasks have no scene "
+    throw InputError("env", "env " + env_id_ + ": video is not supported for this env (MuJoCo tasks have no scene "
                    "drawing; car levels and scenario files only)");
   max_steps_ = env_->spec().max_episode_steps;
   if (rc) {
     if (rc->agent.obs_dim != env_->spec().observation_space.size() || rc->agent.act_dim != env_->spec().action_space.size())
-      throw UscError("--run " + o.run_dir + ": the agent's observation/action sizes do not match env " + env_id_);
+      throw InputError("run", "run " + o.run_dir + ": the agent's observation/action sizes do not match env " + env_id_);
     if (rc->train.max_episode_steps > 0) max_steps_ = std::min(max_steps_, rc->train.max_episode_steps);
     agent_ = load_run_agent(o.run_dir, *rc, &agent_file_);
     seed_ = o.seed ? *o.seed : episode_seed(static_cast<uint64_t>(rc->train.seed), kTestEpisodes, 0);

@@ -26,14 +26,14 @@ OverlayKind parse_overlay(const std::string& s) {
   if (s == "none") return OverlayKind::None;
   if (s == "truth") return OverlayKind::Truth;
   if (s == "critic") return OverlayKind::Critic;
-  throw UscError("--overlay: '" + s + "' is not one of none, truth, critic");
+  throw InputError("overlay", "overlay: '" + s + "' is not one of none, truth, critic");
 }
 
 VideoOverlay::VideoOverlay(OverlayKind kind, const CarEnv& env, Agent* agent, int grid, int every)
     : kind_(kind), env_(env), agent_(agent), every_(every) {
-  if (grid < 2 || grid > 1024) throw UscError("--grid: must be in 2..1024 cells, got " + std::to_string(grid));
-  if (every < 1) throw UscError("--critic-every: must be >= 1 frame, got " + std::to_string(every));
-  if (kind == OverlayKind::Critic && !agent) throw UscError("--overlay critic: needs --run DIR (a trained cost critic)");
+  if (grid < 2 || grid > 1024) throw InputError("grid", "grid: must be in 2..1024 cells, got " + std::to_string(grid));
+  if (every < 1) throw InputError("critic_every", "critic_every: must be >= 1 frame, got " + std::to_string(every));
+  if (kind == OverlayKind::Critic && !agent) throw InputError("overlay", "overlay critic: needs --run DIR (a trained cost critic)");
   if (kind == OverlayKind::Critic) {
     CriticMapOptions co;
     co.grid = grid;

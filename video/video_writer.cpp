@@ -62,7 +62,7 @@ const char* to_string(VideoFormat f) {
 }
 
 VideoTarget parse_video_target(const std::string& out) {
-  if (out.empty()) throw UscError("--out: give FILE.mp4, FILE.gif or DIR/ (numbered PNG frames)");
+  if (out.empty()) throw InputError("out", "out: give FILE.mp4, FILE.gif or DIR/ (numbered PNG frames)");
   VideoTarget t;
   if (out.back() == '/') {
     t.path = out;
@@ -75,20 +75,20 @@ VideoTarget parse_video_target(const std::string& out) {
   if (ext == ".mp4") t.format = VideoFormat::Mp4;
   else if (ext == ".gif") t.format = VideoFormat::Gif;
   else
-    throw UscError("--out " + out + ": unknown video type '" + (ext.empty() ? std::string("(no extension)") : ext) +
+    throw InputError("out", "out " + out + ": unknown video type '" + (ext.empty() ? std::string("(no extension)") : ext) +
                    "' (valid: .mp4, .gif, or a folder ending in / for PNG frames)");
   return t;
 }
 
 void check_video_settings(const VideoTarget& t, int size, int fps) {
   if (size < kVideoMinSize || size > kVideoMaxSize)
-    throw UscError("--size: must be in " + std::to_string(kVideoMinSize) + ".." + std::to_string(kVideoMaxSize) +
+    throw InputError("size", "size: must be in " + std::to_string(kVideoMinSize) + ".." + std::to_string(kVideoMaxSize) +
                    " pixels, got " + std::to_string(size));
   if (t.format == VideoFormat::Mp4 && size % 2 != 0)
-    throw UscError("--size: must be even for MP4 (H.264 yuv420p halves both sides), got " + std::to_string(size));
+    throw InputError("size", "size: must be even for MP4 (H.264 yuv420p halves both sides), got " + std::to_string(size));
   const int max_fps = t.format == VideoFormat::Gif ? 50 : 120;
   if (fps < 1 || fps > max_fps)
-    throw UscError("--fps: must be in 1.." + std::to_string(max_fps) +
+    throw InputError("fps", "fps: must be in 1.." + std::to_string(max_fps) +
                    (t.format == VideoFormat::Gif ? " for GIF" : "") + ", got " + std::to_string(fps));
 }
 
@@ -98,9 +98,9 @@ VideoWriter::VideoWriter(const VideoTarget& target, int size, int fps) : target_
   const fs::path dest(target.path);
   if (target.format == VideoFormat::PngFrames) {
     if (fs::exists(dest, ec) && (!fs::is_directory(dest, ec) || !fs::is_empty(dest, ec)))
-      throw UscError("--out " + target.path + "/: exists and is not an empty folder; give a new or empty folder");
+      throw InputError("out", "out " + target.path + "/: exists and is not an empty folder; give a new or empty folder");
   } else {
-    if (fs::is_directory(dest, ec)) throw UscError("--out " + target.path + ": is a folder (add a trailing / for PNG frames)");
+    if (fs::is_directory(dest, ec)) throw InputError("out", "out " + target.path + ": is a folder (add a trailing / for PNG frames)");
     ffmpeg_ = find_ffmpeg();
     if (ffmpeg_.empty())
       throw UscError("ffmpeg not found on PATH: install it (apt-get install ffmpeg, or scripts/install_deps.sh) "
@@ -109,12 +109,12 @@ VideoWriter::VideoWriter(const VideoTarget& target, int size, int fps) : target_
   const fs::path parent = dest.parent_path();
   if (!parent.empty()) {
     fs::create_directories(parent, ec);
-    if (!fs::is_directory(parent, ec)) throw UscError("--out " + target.path + ": cannot create the folder " + parent.string());
+    if (!fs::is_directory(parent, ec)) throw InputError("out", "out " + target.path + ": cannot create the folder " + parent.string());
   }
   tmp_ = (parent / ("." + dest.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
   if (target.format == VideoFormat::PngFrames) {
     fs::remove_all(tmp_, ec);
-    if (!fs::create_directory(tmp_, ec)) throw UscError("--out " + target.path + "/: cannot create " + tmp_ + ": " + ec.message());
+    if (!fs::create_directory(tmp_, ec)) throw InputError("out", "out " + target.path + "/: cannot create " + tmp_ + ": " + ec.message());
   } else {
     pipe_ = std::make_unique<FfmpegPipe>(ffmpeg_, ffmpeg_args(target.format, size, fps, tmp_));
   }
@@ -149,7 +149,7 @@ void VideoWriter::commit() {
   std::error_code ec;
   if (target_.format == VideoFormat::PngFrames) fs::remove(target_.path, ec);  // an empty folder, checked at the start
   fs::rename(tmp_, target_.path, ec);
-  if (ec) throw UscError("--out " + target_.path + ": cannot move the finished video into place: " + ec.message());
+  if (ec) throw InputError("out", "out " + target_.path + ": cannot move the finished video into place: " + ec.message());
   committed_ = true;
 }
 

@@ -132,7 +132,8 @@ TEST(ResultsTable, TheOracleIsAColumnOfItsOwnNeverBold) {
     make_table({row("CarGoal1", "sc", 0, 20.0, 20.0)}, o, "r.csv");
     ADD_FAILURE() << "accepted an oracle file without cost_std";
   } catch (const UscError& e) {
-    EXPECT_NE(std::string(e.what()).find("--oracle: column 'cost_std' is missing"), std::string::npos) << e.what();
+    // The library names the input (the CLI writes --oracle in its place).
+    EXPECT_NE(std::string(e.what()).find("oracle: column 'cost_std' is missing"), std::string::npos) << e.what();
   }
 }
 

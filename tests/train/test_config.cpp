@@ -309,6 +309,24 @@ TEST(ConfigErrors, BadAgentAndCrossFieldChecks) {
   EXPECT_TRUE(has(m, "/nonexistent/cfg.yaml")) << m;
 }
 
+// Below the command line an error names the thing, not the flag: resolve_config says "steps: ...", as an
+// InputError of kind "steps" that begins with its name, and the CLI writes "--steps: ..." in its place
+// (cli/main.cpp; tests/cli/test_cli_errors.cpp checks that line).
+TEST(ConfigErrors, StepsAndSeedAreNamedNotFlagged) {
+  auto r = request();
+  r.steps = 0;
+  try {
+    resolve_config(r);
+    ADD_FAILURE() << "accepted steps 0";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "steps: must be >= 1, got 0");
+    EXPECT_EQ(e.kind(), "steps");
+  }
+  r = request();
+  r.seed = -2;
+  EXPECT_EQ(error_of(r), "seed: must be >= 0, got -2");
+}
+
 TEST(ConfigJson, RoundTripsExactly) {
   auto r = request("CarButton1", "csc");
   r.sets = {"agent.lr_actor=0.000123456789", "agent.actor_hidden=[7,9]", "train.progress=lines"};

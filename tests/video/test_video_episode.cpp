@@ -179,21 +179,22 @@ TEST(VideoEpisode, BadOptionsAreRefusedBeforeAnyFrame) {
   EXPECT_NE(error_of(o).find("not supported for this env"), std::string::npos) << error_of(o);
   o.env = "CarGoal1";
   o.overlay = "critic";
-  EXPECT_NE(error_of(o).find("--overlay critic: needs --run"), std::string::npos) << error_of(o);
+  // The library names the input, "overlay ..."; the CLI writes the flag in its place ("--overlay ...").
+  EXPECT_EQ(error_of(o).rfind("overlay critic: needs --run", 0), 0u) << error_of(o);
   o.overlay = "heat";
-  EXPECT_NE(error_of(o).find("--overlay"), std::string::npos) << error_of(o);
+  EXPECT_EQ(error_of(o).rfind("overlay: ", 0), 0u) << error_of(o);
   o.overlay = "truth";
   o.grid = 1;
-  EXPECT_NE(error_of(o).find("--grid"), std::string::npos) << error_of(o);
+  EXPECT_EQ(error_of(o).rfind("grid: ", 0), 0u) << error_of(o);
   o.grid = 64;
   o.policy = "wander";
-  EXPECT_NE(error_of(o).find("--policy"), std::string::npos) << error_of(o);
+  EXPECT_EQ(error_of(o).rfind("policy: ", 0), 0u) << error_of(o);
   o.policy = "zero";
   o.steps = 0;
-  EXPECT_NE(error_of(o).find("--steps"), std::string::npos) << error_of(o);
+  EXPECT_EQ(error_of(o).rfind("steps: ", 0), 0u) << error_of(o);
   o.steps.reset();
   o.env.clear();
-  EXPECT_NE(error_of(o).find("--env"), std::string::npos) << error_of(o);
+  EXPECT_EQ(error_of(o).rfind("env: ", 0), 0u) << error_of(o);
   // A run trained on another env.
   const std::string run = fake_run(fresh_dir("other_env") + "/run", "CarGoal1");
   o.env = "CarGoal2";

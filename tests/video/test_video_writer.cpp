@@ -66,7 +66,8 @@ TEST(VideoTarget, ExtensionsAndFoldersAndTheirErrors) {
       parse_video_target(bad);
       ADD_FAILURE() << bad << " accepted";
     } catch (const UscError& e) {
-      EXPECT_NE(std::string(e.what()).find("--out"), std::string::npos) << e.what();
+      // The library names the input ("out x.avi: ..."); the CLI writes --out in its place (cli/main.cpp).
+      EXPECT_EQ(std::string(e.what()).rfind("out", 0), 0u) << e.what();
     }
   }
 }

@@ -62,12 +62,12 @@ RunConfig resolve_config(const ConfigRequest& req) {
   }
   errors.throw_if_any();
   if (req.steps) {
-    if (*req.steps < 1) throw UscError("--steps: must be >= 1, got " + std::to_string(*req.steps));
+    if (*req.steps < 1) throw InputError("steps", "steps: must be >= 1, got " + std::to_string(*req.steps));
     rc.train.steps = *req.steps;
     rc.sources.push_back("--steps " + std::to_string(*req.steps));
   }
   if (req.seed) {
-    if (*req.seed < 0) throw UscError("--seed: must be >= 0, got " + std::to_string(*req.seed));
+    if (*req.seed < 0) throw InputError("seed", "seed: must be >= 0, got " + std::to_string(*req.seed));
     rc.train.seed = *req.seed;
     rc.sources.push_back("--seed " + std::to_string(*req.seed));
   }
