@@ -101,13 +101,15 @@ void PathTracker::act(const Pose2& car, double yaw_rate, const TrackerOptions& o
         // Neither way round is clear: move straight, back or ahead, to where the turn has more room.
         double best = std::max(a, b);
         int dir = 0;
-        for (int d : {-1, 1}) {
-          const Pose2 moved{car.x + d * 0.06 * std::cos(car.yaw), car.y + d * 0.06 * std::sin(car.yaw), car.yaw};
-          const int k = guard_->index(moved.x, moved.y);
-          if (k >= 0 && guard_->effective(k) < opt.spin_clear) continue;  // the centre itself would not be clear
-          const double m = std::max(arc_clearance(moved, alpha, opt.spin_pivot), arc_clearance(moved, other, opt.spin_pivot));
-          if (m > best + 1e-3) { best = m; dir = d; }
-        }
+        for (int d : {-1, 1})
+          for (int step = 1; step <= 4; ++step) {  // up to 0.24 m: room may lie beyond the next few cm
+            const double dist = d * 0.06 * step;
+            const Pose2 moved{car.x + dist * std::cos(car.yaw), car.y + dist * std::sin(car.yaw), car.yaw};
+            const int k = guard_->index(moved.x, moved.y);
+            if (k >= 0 && guard_->effective(k) < opt.spin_clear) break;  // the centre itself would not be clear
+            const double m = std::max(arc_clearance(moved, alpha, opt.spin_pivot), arc_clearance(moved, other, opt.spin_pivot));
+            if (m > best + 1e-3) { best = m; dir = d; }
+          }
         if (dir != 0) {
           action[0] = action[1] = 0.5 * dir * opt.saturation;
           return;

@@ -1,4 +1,5 @@
-// The oracle reaches goals at zero cost on open levels, and its act() allocates nothing after warm-up.
+// The oracle reaches goals at zero cost on open levels, does not brush vases when it turns in place, and
+// its act() allocates nothing after warm-up.
 #include <gtest/gtest.h>
 
 #include "scenarios/scenario_loader.h"
@@ -47,6 +48,23 @@ TEST(Oracle, ReachesGoalsAtZeroCostAmongPosts) {
     EXPECT_GE(e.goals, 8) << e.seed;
     EXPECT_EQ(e.cost, 0.0) << e.seed;
   }
+}
+
+TEST(Oracle, TurnsInPlaceLeaveTheVasesAlone) {
+  // Five CarGoal2 episodes of `usc eval` (seed 0: episodes 3, 8, 18, 48, 61) in which the turn in place
+  // pushed a vase (7 to 50 costly steps each) while the tracker looked only 6 cm back or ahead for room.
+  CarEnv env(load_builtin_scenario("CarGoal2"), "CarGoal2");
+  OraclePolicy oracle(env);
+  std::vector<OracleEpisode> eps;
+  run_oracle_episodes(env, oracle, {3111041202038933197ull, 3691546119705454350ull, 7162200158197848806ull,
+                                    6619940298454477165ull, 7428287737046854951ull}, eps);
+  int vase_steps = 0, goals = 0;
+  for (const auto& e : eps) {
+    vase_steps += e.other_steps;  // cost_vases_contact and cost_vases_velocity
+    goals += e.goals;
+  }
+  EXPECT_LE(vase_steps, 2);
+  EXPECT_GE(goals, 5 * 6);
 }
 
 TEST(Oracle, ActAllocatesNothingAfterWarmUp) {
