@@ -70,12 +70,14 @@ std::vector<std::unique_ptr<Env>> make_envs(const std::string& id_or_alias, int 
   if (count < 1) throw UscError("make_envs: count must be >= 1, got " + std::to_string(count));
   const std::string id = canonical_env_id(id_or_alias);
   std::vector<std::unique_ptr<Env>> envs;
-  if (is_scenario_file_id(id)) {
-    const Scenario s = load_scenario_file(id);
+  const auto builtins = builtin_scenario_ids();
+  const bool builtin = std::find(builtins.begin(), builtins.end(), id) != builtins.end();
+  if (builtin || is_scenario_file_id(id)) {   // a car level: its scenario parsed once for all of them
+    const Scenario s = builtin ? load_builtin_scenario(id) : load_scenario_file(id);
     for (int i = 0; i < count; ++i) envs.push_back(std::make_unique<CarEnv>(s, id));
     return envs;
   }
-  for (int i = 0; i < count; ++i) envs.push_back(make_env(id));
+  for (int i = 0; i < count; ++i) envs.push_back(make_env(id));   // MuJoCo, or an unknown id's error
   return envs;
 }
 

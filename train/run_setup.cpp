@@ -73,11 +73,6 @@ RunConfig resolve_new_run(ConfigRequest req) {
   return resolve_with_spec(std::move(req), spec);
 }
 
-RunConfig resolve_new_run(ConfigRequest req, const EnvSpec& spec) {
-  check_agent_and_canonicalize(req);
-  return resolve_with_spec(std::move(req), spec);
-}
-
 nlohmann::json train_new_run(const ConfigRequest& req, const std::string& out_dir, bool force,
                              const std::function<void(const RunConfig&)>& announce) {
   ConfigRequest checked = req;

@@ -23,8 +23,6 @@ void prepare_new_run_dir(const std::string& dir, bool force);
 // Resolves the config for a new run: the env's spec first (its id checked, no env built; the spec gives the
 // observation and action sizes and the cost limit chi), then every config source.
 RunConfig resolve_new_run(ConfigRequest req);
-// The same with the spec of envs already built (train_new_run: the level is read once for spec and envs).
-RunConfig resolve_new_run(ConfigRequest req, const EnvSpec& spec);
 
 // `usc train`: resolve, refuse an existing folder, write config.json, train. Returns final.json.
 // `announce` (optional) is called once everything is validated, before training starts.
