@@ -49,10 +49,10 @@ void prepare_new_run_dir(const std::string& dir, bool force) {
 
 namespace {
 
-// A bad --agent first: cheapest to report. Safety-Gymnasium's ids run as ours, so a config's CarGoal1:
-// section applies to SafetyCarGoal1-v0 too.
+// A bad --agent first: cheapest to report (parsed once; resolve_config takes the result). Safety-Gymnasium's
+// ids run as ours, so a config's CarGoal1: section applies to SafetyCarGoal1-v0 too.
 void check_agent_and_canonicalize(ConfigRequest& req) {
-  parse_algo(req.agent_name);
+  req.algo = parse_algo(req.agent_name);
   req.env_id = canonical_env_id(req.env_id);
 }
 

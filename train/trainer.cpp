@@ -47,9 +47,10 @@ Trainer::Trainer(TrainerOptions opts, std::unique_ptr<Env> env, std::unique_ptr<
   act_.setZero(ad);
   act_d_.setZero(ad);
   actions_.setZero(ad, ep_limit_);
+  // The run folder is made by its owner (prepare_new_run_dir, or the folder a resume continues), not here.
   std::error_code ec;
-  fs::create_directories(opts_.run_dir, ec);
-  if (ec) throw UscError(opts_.run_dir + ": cannot create: " + ec.message());
+  if (!fs::is_directory(opts_.run_dir, ec))
+    throw UscError(opts_.run_dir + ": no such run folder (train_new_run or prepare_new_run_dir makes it)");
   start_ = t_prev_ = Clock::now();
 }
 

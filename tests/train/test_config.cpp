@@ -327,6 +327,14 @@ TEST(ConfigErrors, StepsAndSeedAreNamedNotFlagged) {
   EXPECT_EQ(error_of(r), "seed: must be >= 0, got -2");
 }
 
+TEST(Config, AnAgentTheCallerParsedIsUsedAsParsed) {
+  // train_new_run parses --agent first (before the level is read) and hands the result on: one parse.
+  auto r = request("CarGoal1", "sc");
+  EXPECT_EQ(resolve_config(r).agent.algo, Algo::SC);
+  r.algo = Algo::USC;
+  EXPECT_EQ(resolve_config(r).agent.algo, Algo::USC);
+}
+
 TEST(ConfigJson, RoundTripsExactly) {
   auto r = request("CarButton1", "csc");
   r.sets = {"agent.lr_actor=0.000123456789", "agent.actor_hidden=[7,9]", "train.progress=lines"};

@@ -25,6 +25,7 @@ namespace {
 std::string fresh_dir(const std::string& name) {
   const std::string d = (fs::temp_directory_path() / ("usc_train_test_" + name + "_" + std::to_string(::getpid()))).string();
   fs::remove_all(d);
+  fs::create_directories(d);  // the Trainer writes into a run folder its owner made
   return d;
 }
 
@@ -322,6 +323,19 @@ TEST(Trainer, NoUsableCheckpointIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("no usable checkpoint"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+TEST(Trainer, AMissingRunFolderIsAClearErrorAndIsNotCreated) {
+  // One place makes a run folder (prepare_new_run_dir); a Trainer pointed elsewhere says so.
+  const std::string dir = fresh_dir("missing") + "/not_made";
+  try {
+    make_rig(dir, fake_config(100));
+    FAIL() << "a Trainer on a missing folder";
+  } catch (const UscError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": no such run folder (train_new_run or prepare_new_run_dir makes it)");
+  }
+  EXPECT_FALSE(fs::exists(dir));
+  fs::remove_all(fs::path(dir).parent_path());
 }
 
 TEST(Trainer, NonFiniteObservationStopsTheRunAndKeepsTheCheckpoint) {

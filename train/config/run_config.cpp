@@ -41,7 +41,7 @@ RunConfig resolve_config(const ConfigRequest& req) {
   RunConfig rc;
   rc.env_id = req.env_id;
   rc.agent_name = req.agent_name;
-  rc.agent.algo = parse_algo(req.agent_name);  // UscError listing the valid names
+  rc.agent.algo = req.algo ? *req.algo : parse_algo(req.agent_name);  // UscError listing the valid names
   ConfigSchema schema = make_schema(rc);
   ConfigErrors errors;
   std::set<std::string> set_keys;

@@ -49,6 +49,7 @@ const std::string& embedded_default_config();
 struct ConfigRequest {
   std::string env_id;
   std::string agent_name;
+  std::optional<Algo> algo;                // agent_name already parsed by the caller; empty = parse it here
   std::string config_file;                 // "" = none
   std::vector<std::string> sets;           // "key=value"
   std::optional<int64_t> steps, seed;      // --steps / --seed
