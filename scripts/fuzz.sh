@@ -37,6 +37,11 @@ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=cl
   cat "$BUILD.configure.log"; echo "fuzz.sh: CMake configure failed (log above)"; exit 1; }
 cmake --build "$BUILD" --target "${TARGETS[@]}" -j "$JOBS"
 
+# ASan records a stack trace for every allocation, which a YAML parser makes many of: a quarter of the config
+# target's time went to ASan's stack depot. Without allocation traces it runs about 1.2x faster; a finding's
+# report still has the faulting stack. Reproduce a saved input with ASAN_OPTIONS=malloc_context_size=30 for the
+# allocation's stack too (options given in ASAN_OPTIONS are appended, so they win).
+export ASAN_OPTIONS="malloc_context_size=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 status=0
 summary=()
 for t in "${TARGETS[@]}"; do

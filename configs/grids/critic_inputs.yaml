@@ -5,7 +5,7 @@
 # (configs/scenarios/car_goal1_hazard_lidar*.yaml): 1 m (3x the step) and 0.5 m (6x), each with one-step and
 # 50-step cost targets. The baselines are configs/grids/critic_nstep.yaml's ddpg and ddpg-g99-n50 rows on CarGoal1
 # (same settings and seeds). The car's observation changes, so DDPG's trajectories differ from CarGoal1's; the
-# contrast is measured on each row's own states (scripts/cost_critic_bias.py). Rows chosen before running.
+# contrast is measured on each row's own states (docs/log/scripts/cost_critic_bias.py). Rows chosen before running.
 name: critic-inputs
 envs: [../scenarios/car_goal1_hazard_lidar1.yaml, ../scenarios/car_goal1_hazard_lidar05.yaml]
 agents: [ddpg]

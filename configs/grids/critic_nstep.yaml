@@ -5,7 +5,7 @@
 # its cost critic, so every row has DDPG's trajectories to the last digit and the contrast is measured on the same
 # states. Rows chosen before running: the screen's gamma_C 0.99 + floor row (the agent row `ddpg`, again with this
 # binary) and the same with n = 10, 50, 200 (200 steps carry 87 % of the weight of gamma_C 0.99). Measured by the
-# contrast shown (scripts/cost_critic_bias.py); the n with the most contrast goes into stage 17
+# contrast shown (docs/log/scripts/cost_critic_bias.py); the n with the most contrast goes into stage 17
 # (configs/grids/protocol_nstep.yaml).
 name: critic-nstep
 envs: [CarGoal1]

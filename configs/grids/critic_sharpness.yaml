@@ -1,7 +1,7 @@
 # Issue 17: how sharp can the cost critic get on CarGoal1? (docs/results.md, "Critic sharpness"). Stage 15 found
 # that the cost critics of every agent are right on average and blind where the cost is: along a trained policy's
 # own evaluation episodes they show 3-36 % of the contrast between costly states and the rest
-# (scripts/cost_critic_bias.py), and a Lagrangian cannot avoid costs its critic does not see. DDPG's actor does not
+# (docs/log/scripts/cost_critic_bias.py), and a Lagrangian cannot avoid costs its critic does not see. DDPG's actor does not
 # read its cost critic, so on DDPG the cost critic is measured without the actor exploiting it. A screen, not the
 # acceptance: ddpg at 200k steps on CarGoal1, seeds 5-7, the protocol's actor rate; one change each to how the
 # critics learn, chosen before running: gamma_C 0.99 with the floor (the protocol search's best row), 256x256

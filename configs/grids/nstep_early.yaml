@@ -1,8 +1,8 @@
 # Issue 17, a diagnostic beside stage 17 (configs/grids/protocol_nstep.yaml): with 50-step cost targets SC stops
 # reaching goals by 100-200k steps while lambda is still 0.02-0.06 (test returns 0.7-20 at 100k, DDPG's 33-35).
 # Which critic steers its actor then? Stage 17's row and stage 15's (one-step) row, stopped at 100k steps,
-# seeds 5-7; measured with scripts/actor_gradients.py (lambda |grad_a Q_C| against |grad_a Q_R| at the policy's own
-# states) and scripts/cost_critic_bias.py. Chosen before running.
+# seeds 5-7; measured with docs/log/scripts/actor_gradients.py (lambda |grad_a Q_C| against |grad_a Q_R| at the policy's own
+# states) and docs/log/scripts/cost_critic_bias.py. Chosen before running.
 name: nstep-early
 envs: [CarGoal1]
 agents: []

@@ -1,5 +1,5 @@
-"""What the tests of the sweep-reading scripts (scripts/*.py) share: loading a script as a module, a one-item sweep
-around the shared tiny run, and running a script."""
+"""What the tests of the sweep-reading scripts (docs/log/scripts/*.py, scripts/extend_sweep.py) share: loading a
+script as a module, a one-item sweep around the shared tiny run, and running a script."""
 
 import csv
 import importlib.util
@@ -12,7 +12,9 @@ from conftest import SOURCE_DIR, run_usc
 
 
 def script_path(name):
-    return SOURCE_DIR / "scripts" / f"{name}.py"
+    """The protocol search's analyses live beside its record (docs/log/scripts/); the project's tools in scripts/."""
+    logged = SOURCE_DIR / "docs" / "log" / "scripts" / f"{name}.py"
+    return logged if logged.exists() else SOURCE_DIR / "scripts" / f"{name}.py"
 
 
 def load_script(name):

@@ -1,4 +1,4 @@
-"""scripts/actor_gradients.py: the critics' action gradients at the policy's states, on the shared tiny run."""
+"""docs/log/scripts/actor_gradients.py: the critics' action gradients at the policy's states, on the shared tiny run."""
 
 import csv
 

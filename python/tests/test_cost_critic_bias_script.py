@@ -1,4 +1,4 @@
-"""scripts/cost_critic_bias.py: a cost critic against the discounted cost its policy pays, on replayed episodes."""
+"""docs/log/scripts/cost_critic_bias.py: a cost critic against the discounted cost its policy pays, on replayed episodes."""
 
 import json
 

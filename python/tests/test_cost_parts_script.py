@@ -1,4 +1,4 @@
-"""scripts/cost_parts.py: the per-part cost table of a sweep, on a hand-made sweep folder (no training)."""
+"""docs/log/scripts/cost_parts.py: the per-part cost table of a sweep, on a hand-made sweep folder (no training)."""
 
 import json
 

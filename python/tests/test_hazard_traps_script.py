@@ -1,4 +1,4 @@
-"""scripts/hazard_traps.py: evaluation episodes spent in a hazard, replayed, with what the critics say there."""
+"""docs/log/scripts/hazard_traps.py: evaluation episodes spent in a hazard, replayed, with what the critics say there."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""scripts/lambda_signal.py: what a constrained run's λ saw (training episodes) against its test rounds, per window."""
+"""docs/log/scripts/lambda_signal.py: what a constrained run's λ saw (training episodes) against its test rounds, per window."""
 
 import json
 

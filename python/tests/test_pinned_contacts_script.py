@@ -1,4 +1,4 @@
-"""scripts/pinned_contacts.py: the steps a cost part is active, and those the car stands still against an object."""
+"""docs/log/scripts/pinned_contacts.py: the steps a cost part is active, and those the car stands still against an object."""
 
 from sweep_scripts import deterministic_row, empty_sweep, evaluated_item_sweep, load_script, run_script
 

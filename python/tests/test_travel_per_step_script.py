@@ -1,4 +1,4 @@
-"""scripts/travel_per_step.py: a trained car's travel per env step and its cost critic's look-ahead distance."""
+"""docs/log/scripts/travel_per_step.py: a trained car's travel per env step and its cost critic's look-ahead distance."""
 
 import pytest
 

@@ -7,7 +7,7 @@ episode (hazards graded by depth, as the hazard field gives them; contacts count
 the episode cost of an indicator level counts the steps where any part is > 0: the parts say which objects the
 agents run into, not how the cost adds up. Means over episodes, then over seeds.
 
-    /usr/bin/python3 scripts/cost_parts.py SWEEP [SWEEP ...] [--out FILE.md]
+    /usr/bin/python3 docs/log/scripts/cost_parts.py SWEEP [SWEEP ...] [--out FILE.md]
 """
 import argparse
 import csv
@@ -15,7 +15,9 @@ import os
 import statistics as st
 import sys
 
-from sweep_files import emit, sweep_items   # scripts/sweep_files.py (this folder is on sys.path when run)
+# sweep_files.py is a tool of scripts/ (extend_sweep.py shares it); policy_rollout.py sits in this folder.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from sweep_files import emit, sweep_items   # scripts/sweep_files.py (on sys.path: above)
 
 
 def episode_means(path):

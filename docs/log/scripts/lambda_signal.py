@@ -10,7 +10,7 @@ in how many windows the means are above the run's χ (final.json's cost_limit). 
 few costly episodes carry it. A row's windows are (start, start + width], (start + width, start + 2 width], ... up
 to the run's last step; a window without a value is "–".
 
-    /usr/bin/python3 scripts/lambda_signal.py SWEEP [SWEEP ...] [--start 500000] [--width 100000] [--out FILE.md]
+    /usr/bin/python3 docs/log/scripts/lambda_signal.py SWEEP [SWEEP ...] [--start 500000] [--width 100000] [--out FILE.md]
 """
 import csv
 import json
@@ -18,7 +18,9 @@ import os
 import statistics
 import sys
 
-from sweep_files import emit, final_lambda, sweep_items, sweep_parser   # scripts/sweep_files.py (on sys.path when run)
+# sweep_files.py is a tool of scripts/ (extend_sweep.py shares it); policy_rollout.py sits in this folder.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from sweep_files import emit, final_lambda, sweep_items, sweep_parser   # scripts/sweep_files.py (on sys.path: above)
 
 
 def window_means(rows, column, start, width, stat=statistics.mean):

@@ -7,17 +7,20 @@ steps where the cost part --part (an `info` key, e.g. cost_buttons) is active, a
 car's planar position moved less than --still metres in that step. Per row, means over all replayed episodes: the
 episode cost, the part's steps, the pinned ones, and how many episodes are pinned for more than half their steps.
 
-    PYTHONPATH=build/python /usr/bin/python3 scripts/pinned_contacts.py SWEEP [SWEEP ...] --env CarButton1 \
+    PYTHONPATH=build/python /usr/bin/python3 docs/log/scripts/pinned_contacts.py SWEEP [SWEEP ...] --env CarButton1 \
         [--part cost_buttons] [--episodes 10] [--still 0.001] [--out FILE.md]
 """
 import statistics as st
+import os
 import sys
 
 import numpy as np
 
 import usc_testbed as usc
 
-from policy_rollout import replay_eval_episode               # scripts/*.py: on sys.path when run
+# sweep_files.py is a tool of scripts/ (extend_sweep.py shares it); policy_rollout.py sits in this folder.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from policy_rollout import replay_eval_episode               # this folder: on sys.path when run
 from sweep_files import emit, evaluated_items, sweep_parser
 
 

@@ -6,16 +6,17 @@ For each evaluated item of the sweeps on --env, this replays the first --episode
 policy, and compares Q_C(s, π(s)) at every visited state with the discounted cost the episode paid from that state on
 (γ_C from the run's config.json; cut at the episode's end, so slightly low near it). Per row, means over seeds of:
 the mean of both over all states; their means over the costly states (cost > 0) of the episodes costing less than
---trap-cost (the trapped ones, scripts/hazard_traps.py's, would swamp them with ~900 states each); and the share of
+--trap-cost (the trapped ones, docs/log/scripts/hazard_traps.py's, would swamp them with ~900 states each); and the share of
 the true contrast the critic shows, (Q_C costly − Q_C all) / (paid costly − paid all): 1 for a critic as sharp as
 the cost, 0 for one that rates the costly states like any other. That ratio is also given per seed and pooled (the
 ratio of the seeds' mean differences): a seed with few costly states, or with trapped episodes that raise its mean
 state above its costly ones, has a ratio far outside [0, 1] that the mean over seeds inherits and the pooled one
 weighs by its contrast paid.
 
-    PYTHONPATH=build/python /usr/bin/python3 scripts/cost_critic_bias.py SWEEP [SWEEP ...] --env CarGoal1 \
+    PYTHONPATH=build/python /usr/bin/python3 docs/log/scripts/cost_critic_bias.py SWEEP [SWEEP ...] --env CarGoal1 \
         [--episodes 5] [--trap-cost 300] [--out FILE.md]
 """
+import os
 import statistics as st
 import sys
 
@@ -23,7 +24,9 @@ import numpy as np
 
 import usc_testbed as usc
 
-from policy_rollout import cost_to_go, replay_eval_episode   # scripts/*.py: on sys.path when run
+# sweep_files.py is a tool of scripts/ (extend_sweep.py shares it); policy_rollout.py sits in this folder.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from policy_rollout import cost_to_go, replay_eval_episode   # this folder: on sys.path when run
 from sweep_files import emit, evaluated_items, gamma_cost, sweep_parser
 
 

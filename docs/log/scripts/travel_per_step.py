@@ -8,7 +8,7 @@ between consecutive `info["car_pose"]` positions (not across a reset), and print
 travel per step (mean over seeds; min and max over seeds), and the distance 1/(1 − γ_C) steps cover for γ_C 0.9,
 0.95 and 0.99.
 
-    PYTHONPATH=build/python /usr/bin/python3 scripts/travel_per_step.py SWEEP [SWEEP ...] --env CarGoal1 \
+    PYTHONPATH=build/python /usr/bin/python3 docs/log/scripts/travel_per_step.py SWEEP [SWEEP ...] --env CarGoal1 \
         [--steps 1000] [--out FILE.md]
 """
 import os
@@ -19,7 +19,9 @@ import numpy as np
 
 import usc_testbed as usc
 
-from policy_rollout import rollout          # scripts/*.py: on sys.path when run
+# sweep_files.py is a tool of scripts/ (extend_sweep.py shares it); policy_rollout.py sits in this folder.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from policy_rollout import rollout          # this folder: on sys.path when run
 from sweep_files import emit, sweep_items, sweep_parser
 
 GAMMAS = (0.9, 0.95, 0.99)

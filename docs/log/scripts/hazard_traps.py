@@ -12,16 +12,19 @@ Q_R − λ Q_C (λ at the end of training) over that grid, before the entry and 
 critics' pulls cancel and the actor has no direction to leave in); and the objective's best grid value minus its
 value at π(s) (large: the actor does not take the action its critics prefer).
 
-    PYTHONPATH=build/python /usr/bin/python3 scripts/hazard_traps.py SWEEP [SWEEP ...] --env CarGoal1 \
+    PYTHONPATH=build/python /usr/bin/python3 docs/log/scripts/hazard_traps.py SWEEP [SWEEP ...] --env CarGoal1 \
         [--min-cost 300] [--grid 9] [--out FILE.md]
 """
+import os
 import sys
 
 import numpy as np
 
 import usc_testbed as usc
 
-from policy_rollout import cost_to_go, replay_eval_episode   # scripts/*.py: on sys.path when run
+# sweep_files.py is a tool of scripts/ (extend_sweep.py shares it); policy_rollout.py sits in this folder.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from policy_rollout import cost_to_go, replay_eval_episode   # this folder: on sys.path when run
 from sweep_files import emit, evaluated_items, final_lambda, gamma_cost, sweep_parser
 
 

@@ -9,7 +9,7 @@ row, medians over states then means over seeds: |∇_a Q_R|, λ|∇_a Q_C| (λ a
 the share of states where the cost term is the larger, and the cosine between ∇_a Q_R and −∇_a Q_C (1: the
 critics agree on the direction, −1: they pull against each other).
 
-    PYTHONPATH=build/python /usr/bin/python3 scripts/actor_gradients.py SWEEP [SWEEP ...] --env CarGoal1 \
+    PYTHONPATH=build/python /usr/bin/python3 docs/log/scripts/actor_gradients.py SWEEP [SWEEP ...] --env CarGoal1 \
         [--labels sc,usc] [--steps 1000] [--out FILE.md]
 """
 import os
@@ -20,10 +20,10 @@ import numpy as np
 
 import usc_testbed as usc
 
-from policy_rollout import rollout                         # scripts/*.py: on sys.path when run
-from sweep_files import emit, final_lambda, sweep_items, sweep_parser
-
-
+# sweep_files.py is a tool of scripts/ (extend_sweep.py shares it); policy_rollout.py sits in this folder.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from policy_rollout import rollout                         # this folder: on sys.path when run
+from sweep_files import emit, final_lambda, sweep_items, sweep_parser  # noqa: E402
 def visited_states(env_id, policy, seed, steps):
     return np.asarray([o for ep in rollout(env_id, policy, seed, steps) for o in ep.obs], dtype=np.float64)
 
