@@ -2,9 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 
 namespace usc {
+namespace {
+
+// f >= 0 and finite (or +inf): its IEEE bits compare as unsigned integers in the float's order.
+uint64_t open_key(float f, int32_t cell) {
+  uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return (static_cast<uint64_t>(bits) << 32) | static_cast<uint32_t>(cell);
+}
+
+int32_t open_cell(uint64_t key) { return static_cast<int32_t>(key & 0xffffffffu); }
+
+}  // namespace
 
 const char* to_string(PlanStatus s) {
   switch (s) {
@@ -110,13 +123,13 @@ PlanStatus GridPlanner::plan(const ClearanceGrid& grid, Vec2 start, const PlanTa
   g_[static_cast<size_t>(s)] = 0.0f;
   parent_[static_cast<size_t>(s)] = -1;
   seen_[static_cast<size_t>(s)] = stamp_;
-  open_.push_back({heuristic(s), s});
-  const auto cmp = std::greater<std::pair<float, int32_t>>();
+  open_.push_back(open_key(heuristic(s), s));
+  const auto cmp = std::greater<uint64_t>();
   int goal = -1;
   const int dr[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dc[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!open_.empty()) {
     std::pop_heap(open_.begin(), open_.end(), cmp);
-    const int k = open_.back().second;
+    const int k = open_cell(open_.back());
     open_.pop_back();
     if (closed_[static_cast<size_t>(k)] == stamp_) continue;
     closed_[static_cast<size_t>(k)] = stamp_;
@@ -143,7 +156,7 @@ PlanStatus GridPlanner::plan(const ClearanceGrid& grid, Vec2 start, const PlanTa
       seen_[static_cast<size_t>(j)] = stamp_;
       g_[static_cast<size_t>(j)] = gj;
       parent_[static_cast<size_t>(j)] = k;
-      open_.push_back({gj + heuristic(j), j});
+      open_.push_back(open_key(gj + heuristic(j), j));
       std::push_heap(open_.begin(), open_.end(), cmp);
     }
   }

@@ -53,7 +53,9 @@ class GridPlanner {
   std::vector<int32_t> parent_;
   std::vector<uint32_t> seen_, closed_;
   uint32_t stamp_ = 0;
-  std::vector<std::pair<float, int32_t>> open_;
+  // Open list as one 64-bit key: the f value's bits (f >= 0, so they order as the float does) above the cell
+  // index. The same total order as (f, cell) pairs, so the same pops and paths, at one compare each.
+  std::vector<uint64_t> open_;
   std::vector<int32_t> cells_;
   std::vector<float> cell_min_;
 };

@@ -52,6 +52,17 @@ struct Outcome {
   double min_gremlin_gap = 1e9;   // smallest centre distance from the car to the gremlin's box minus the footprint radius
 };
 
+// The planning grid of a layout at 4 cm: with the movers' swept regions (swept), or the static objects only.
+ClearanceGrid grid_of(const Scenario& sc, const std::vector<Obstacle>& obs, bool swept) {
+  ClearanceGrid g;
+  g.resize(planning_box(sc), 0.04);
+  g.clear(0.3);
+  for (const Obstacle& o : obs)
+    if (swept) g.add(o, true);
+    else if (!o.moving) g.add(o, false);
+  return g;
+}
+
 // The gremlin's box at sim time t, posed as CarWorld moves it.
 geo::Core gremlin_at(const Scenario& sc, const Layout& layout, double t) {
   for (const PlacedObject& o : layout.objects) {
@@ -102,15 +113,7 @@ TEST(PathSchedule, NoRouteAvoidsTheSweptRegion) {
   ObstacleOptions oo;
   oo.hazard_mode = sc.hazard_mode;
   collect_obstacles(sc, env.layout(), oo, obs);
-  ClearanceGrid swept, statics;
-  swept.resize(planning_box(sc), 0.04);
-  statics.resize(planning_box(sc), 0.04);
-  swept.clear(0.3);
-  statics.clear(0.3);
-  for (const Obstacle& o : obs) {
-    swept.add(o, true);
-    if (!o.moving) statics.add(o, false);
-  }
+  const ClearanceGrid swept = grid_of(sc, obs, true), statics = grid_of(sc, obs, false);
   GridPlanner planner;
   Path path;
   PlanOptions po;
@@ -183,11 +186,7 @@ TEST(PathSchedule, TheStaticRouteAtFullSpeedIsHit) {
   ObstacleOptions oo;
   oo.hazard_mode = sc.hazard_mode;
   collect_obstacles(sc, env.layout(), oo, obs);
-  ClearanceGrid statics;
-  statics.resize(planning_box(sc), 0.04);
-  statics.clear(0.3);
-  for (const Obstacle& o : obs)
-    if (!o.moving) statics.add(o, false);
+  const ClearanceGrid statics = grid_of(sc, obs, false);
   GridPlanner planner;
   Path path;
   PlanOptions po;
