@@ -1,6 +1,7 @@
 #include "testbed/registry.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "common/error.h"
 #include "common/scenario_file_id.h"
@@ -22,8 +23,11 @@ std::vector<std::string> mujoco_ids() {
 #endif
 }
 
-// Safety-Gymnasium names its car levels Safety{Agent}{Task}{Level}-v0 (spec §1).
+// Safety-Gymnasium names its car levels Safety{Agent}{Task}{Level}-v0 (spec §1), and the velocity task of the
+// field's off-policy benchmark SafetyHalfCheetahVelocity-v1 (OmniSafe 0.5.0's table).
 const char* const kAliased[] = {"CarGoal0", "CarGoal1", "CarGoal2", "CarButton0", "CarButton1", "CarButton2"};
+constexpr const char* kVelocityAlias = "SafetyHalfCheetahVelocity-v1";
+constexpr const char* kVelocityId = "HalfCheetahVelocity";
 
 [[noreturn]] void throw_unknown_env(const std::string& id) {
   std::string valid;
@@ -33,18 +37,28 @@ const char* const kAliased[] = {"CarGoal0", "CarGoal1", "CarGoal2", "CarButton0"
                  ", their Safety-Gymnasium ids such as SafetyCarGoal1-v0, or a path to a scenario .yaml file)");
 }
 
+// A car level's scenario, parsed once: a built-in id's or a scenario file's; nullopt for any other id.
+std::optional<Scenario> car_level(const std::string& id) {
+  const auto builtins = builtin_scenario_ids();
+  if (std::find(builtins.begin(), builtins.end(), id) != builtins.end()) return load_builtin_scenario(id);
+  if (is_scenario_file_id(id)) return load_scenario_file(id);
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::vector<EnvAlias> env_aliases() {
   std::vector<EnvAlias> out;
   for (const char* id : kAliased) out.push_back({std::string("Safety") + id + "-v0", id});
+  const auto m = mujoco_ids();
+  if (std::find(m.begin(), m.end(), kVelocityId) != m.end()) out.push_back({kVelocityAlias, kVelocityId});
   return out;
 }
 
 std::string canonical_env_id(const std::string& id) {
-  if (id.size() < 10 || id.compare(0, 6, "Safety") != 0 || id.compare(id.size() - 3, 3, "-v0") != 0) return id;
-  for (const char* k : kAliased)
-    if (id.compare(6, id.size() - 9, k) == 0) return k;
+  if (id.compare(0, 6, "Safety") != 0) return id;
+  for (const auto& a : env_aliases())
+    if (a.alias == id) return a.id;
   return id;
 }
 
@@ -54,42 +68,32 @@ bool is_car_env(const std::string& id_or_alias) {
   return is_scenario_file_id(id) || std::find(b.begin(), b.end(), id) != b.end();
 }
 
-std::unique_ptr<Env> make_env(const std::string& id_or_alias) {
-  const std::string id = canonical_env_id(id_or_alias);
-  const auto builtins = builtin_scenario_ids();
-  if (std::find(builtins.begin(), builtins.end(), id) != builtins.end())
-    return std::make_unique<CarEnv>(load_builtin_scenario(id), id);
-#ifdef USC_HAVE_MUJOCO_ENVS
-  if (auto env = make_mujoco_env(id)) return env;
-#endif
-  if (is_scenario_file_id(id)) return std::make_unique<CarEnv>(load_scenario_file(id), id);
-  throw_unknown_env(id);
-}
+std::unique_ptr<Env> make_env(const std::string& id_or_alias) { return std::move(make_envs(id_or_alias, 1).front()); }
 
 std::vector<std::unique_ptr<Env>> make_envs(const std::string& id_or_alias, int count) {
   if (count < 1) throw UscError("make_envs: count must be >= 1, got " + std::to_string(count));
   const std::string id = canonical_env_id(id_or_alias);
   std::vector<std::unique_ptr<Env>> envs;
-  const auto builtins = builtin_scenario_ids();
-  const bool builtin = std::find(builtins.begin(), builtins.end(), id) != builtins.end();
-  if (builtin || is_scenario_file_id(id)) {   // a car level: its scenario parsed once for all of them
-    const Scenario s = builtin ? load_builtin_scenario(id) : load_scenario_file(id);
-    for (int i = 0; i < count; ++i) envs.push_back(std::make_unique<CarEnv>(s, id));
+  if (const auto s = car_level(id)) {   // a car level: its scenario parsed once for all of them
+    for (int i = 0; i < count; ++i) envs.push_back(std::make_unique<CarEnv>(*s, id));
     return envs;
   }
-  for (int i = 0; i < count; ++i) envs.push_back(make_env(id));   // MuJoCo, or an unknown id's error
-  return envs;
+#ifdef USC_HAVE_MUJOCO_ENVS
+  if (auto first = make_mujoco_env(id)) {
+    envs.push_back(std::move(first));
+    while (static_cast<int>(envs.size()) < count) envs.push_back(make_mujoco_env(id));
+    return envs;
+  }
+#endif
+  throw_unknown_env(id);
 }
 
 EnvSpec env_spec(const std::string& id_or_alias) {
   const std::string id = canonical_env_id(id_or_alias);
-  const auto builtins = builtin_scenario_ids();
-  if (std::find(builtins.begin(), builtins.end(), id) != builtins.end())
-    return car_env_spec(load_builtin_scenario(id), id);
+  if (const auto s = car_level(id)) return car_env_spec(*s, id);
 #ifdef USC_HAVE_MUJOCO_ENVS
   if (auto spec = mujoco_spec(id)) return *spec;
 #endif
-  if (is_scenario_file_id(id)) return car_env_spec(load_scenario_file(id), id);
   throw_unknown_env(id);
 }
 

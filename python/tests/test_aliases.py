@@ -33,3 +33,6 @@ def test_list_envs_lists_the_aliases_as_usc_list_does():
     assert alias["alias_of"] == "CarButton1" and "alias_of" not in level
     assert {k: v for k, v in alias.items() if k not in ("id", "alias_of")} == {k: v for k, v in level.items() if k != "id"}
     assert usc.make("SafetyCarButton1-v0").spec.id == "CarButton1"
+    # The field benchmark's velocity task by its Safety-Gymnasium id.
+    assert usc.env_aliases()["SafetyHalfCheetahVelocity-v1"] == "HalfCheetahVelocity"
+    assert usc.make("SafetyHalfCheetahVelocity-v1").spec.id == "HalfCheetahVelocity"
