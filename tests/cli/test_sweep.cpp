@@ -67,6 +67,7 @@ TEST(SweepCli, PlanRunSkipStatusCollectTable) {
   r = run_usc({"sweep", "status", sw, "--json"}, d);
   EXPECT_EQ(last_json(r)["done"], 4);
   EXPECT_EQ(last_json(r)["unfinished"], "");
+  EXPECT_EQ(last_json(r)["begun_items"], nlohmann::json::array()) << "a finished sweep has no item half-way";
   r = run_usc({"sweep", "collect", sw, "--json"}, d);
   EXPECT_EQ(last_json(r)["rows"], 4);
   const auto lines = lines_of(slurp(sw + "/results.csv"));
@@ -183,6 +184,17 @@ TEST(SweepCli, AStoppedPoolExitsAndResumesToTheSameResults) {
   EXPECT_NE(stopped.err.find("sweep run: stopped; run the same command again to resume"), std::string::npos)
       << stopped.err;
   EXPECT_LT(results_of(d + "/b").size(), 4u) << "items were still pending when the stop came";
+  // The status names the interrupted item, how far it got and the checkpoint a resume starts from.
+  const auto status = run_usc({"sweep", "status", d + "/b", "--json"}, d);
+  ASSERT_EQ(status.code, 0) << status.err;
+  const auto begun = last_json(status)["begun_items"];
+  EXPECT_LE(begun.size(), 1u) << "one worker: at most one item was cut short";
+  for (const auto& b : begun) {
+    EXPECT_EQ(b["state"], "pending");
+    EXPECT_EQ(b["steps"], 4000);
+    EXPECT_GE(b["checkpoint"].get<int64_t>(), 0) << "the stop writes a checkpoint";
+    EXPECT_NE(status.out.find("pending [" + std::to_string(b["index"].get<int>()) + "]"), std::string::npos) << status.out;
+  }
   const auto r = run_usc({"sweep", "run", d + "/b", "--jobs", "1", "--json"}, d);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(results_of(d + "/a"), results_of(d + "/b"));
