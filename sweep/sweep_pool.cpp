@@ -6,15 +6,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <thread>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "sweep/sweep_item.h"
+#include "sweep/sweep_status.h"
 #include "train/trainer.h"
 
 namespace usc {
@@ -52,14 +53,9 @@ pid_t spawn(const std::string& exe, const std::string& dir, const SweepItem& it)
   return pid;
 }
 
-// Steps done so far: the first field of progress.csv's last row (no row yet: 0).
+// Steps done so far: the first field of progress.csv's last complete row (no row yet: 0), read from its tail.
 long long steps_done(const std::string& run_dir) {
-  std::ifstream in(run_dir + "/progress.csv");
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  if (last.empty() || !std::isdigit(static_cast<unsigned char>(last[0]))) return 0;
-  return std::atoll(last.c_str());
+  return std::max<long long>(0, last_logged_step(run_dir + "/progress.csv"));
 }
 
 std::string last_error(const ItemPaths& p) {

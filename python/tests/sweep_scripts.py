@@ -10,6 +10,11 @@ import sys
 
 from conftest import SOURCE_DIR, run_usc
 
+# The columns of a run's progress.csv (train/run_log.h), for hand-made runs.
+PROGRESS_HEADER = ("TotalEnvSteps,Episodes,Metrics/EpRet,Metrics/EpCost,Metrics/EpLen,Metrics/TestEpRet,"
+                   "Metrics/TestEpCost,Metrics/TestEpLen,Metrics/TestEpRetStd,Metrics/TestEpCostStd,Train/Lambda,Time,"
+                   "Time/FPS")
+
 
 def script_path(name):
     """The protocol search's analyses live beside its record (docs/log/scripts/); the project's tools in scripts/."""

@@ -2,10 +2,7 @@
 
 import json
 
-from sweep_scripts import empty_sweep, load_script, run_script
-
-HEADER = ("TotalEnvSteps,Episodes,Metrics/EpRet,Metrics/EpCost,Metrics/EpLen,Metrics/TestEpRet,Metrics/TestEpCost,"
-          "Metrics/TestEpLen,Metrics/TestEpRetStd,Metrics/TestEpCostStd,Train/Lambda,Time,Time/FPS")
+from sweep_scripts import PROGRESS_HEADER as HEADER, empty_sweep, load_script, run_script
 
 
 def row(step, cost, test_cost="", lam=0.0):

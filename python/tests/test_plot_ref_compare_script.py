@@ -3,10 +3,7 @@
 import subprocess
 import sys
 
-from sweep_scripts import script_path
-
-HEADER = ("TotalEnvSteps,Episodes,Metrics/EpRet,Metrics/EpCost,Metrics/EpLen,Metrics/TestEpRet,Metrics/TestEpCost,"
-          "Metrics/TestEpLen,Metrics/TestEpRetStd,Metrics/TestEpCostStd,Train/Lambda,Time,Time/FPS")
+from sweep_scripts import PROGRESS_HEADER as HEADER, script_path
 
 
 def inputs(tmp_path):

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +16,7 @@
 
 #include "common/atomic_file.h"
 #include "common/rng.h"
+#include "sweep/sweep_status.h"
 #include "tests/reliability/run_logs.h"
 #include "tests/reliability/usc_process.h"
 #include "train/checkpoint_store.h"
@@ -35,13 +37,7 @@ std::vector<std::string> train_args(const std::string& dir) {
 
 // The env step of the last complete row of progress.csv (0 when none).
 int64_t last_logged_step(const std::string& run) {
-  const std::string csv = slurp(run + "/progress.csv");
-  const auto end = csv.rfind('\n');
-  if (end == std::string::npos) return 0;
-  const auto start = csv.rfind('\n', end - 1);
-  const std::string line = csv.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1));
-  if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0]))) return 0;
-  return std::atoll(line.c_str());
+  return std::max<int64_t>(0, usc::last_logged_step(run + "/progress.csv"));
 }
 
 uint64_t kill_seed() {
