@@ -10,7 +10,7 @@
 #include "metrics/canvas.h"
 #include "report/agent_colours.h"
 #include "train/config/run_config.h"
-#include "report/csv_table.h"
+#include "common/csv_table.h"
 #include "train/run_log.h"
 #include "sweep/sweep_item.h"
 

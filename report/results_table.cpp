@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "common/error.h"
-#include "report/csv_table.h"
+#include "common/csv_table.h"
 #include "common/rng.h"
 #include "common/text.h"
 #include "report/field_results.h"

@@ -12,7 +12,7 @@ namespace usc {
 
 using CsvRow = std::map<std::string, std::string>;
 
-// Reads a CSV file with a header line into named rows (report/csv_table.h); a row with the wrong
+// Reads a CSV file with a header line into named rows (common/csv_table.h); a row with the wrong
 // number of cells is an error naming file:line.
 std::vector<CsvRow> read_csv_rows(const std::string& path);
 

@@ -1,4 +1,4 @@
-#include "report/csv_table.h"
+#include "common/csv_table.h"
 
 #include <cerrno>
 #include <cmath>

@@ -7,7 +7,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "report/csv_table.h"
+#include "common/csv_table.h"
 
 namespace fs = std::filesystem;
 
