@@ -2,11 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "common/atomic_file.h"
+#include "common/csv_table.h"
 #include "common/error.h"
 #include "common/text.h"
 #include "sweep/sweep_item.h"
@@ -23,6 +26,53 @@ std::string num(const nlohmann::json& j, const char* key) {
   return buf;
 }
 
+struct KeptRow {
+  std::vector<std::string> cells;   // in results_columns() order
+  std::string where;                // FILE:LINE
+};
+
+// The rows of the keep files by id, each checked against the manifest item of that id.
+std::map<std::string, KeptRow> read_kept_rows(const std::vector<std::string>& files, const SweepManifest& m,
+                                              int& foreign) {
+  std::map<std::string, const SweepItem*> by_id;
+  for (const auto& it : m.items) by_id[it.id] = &it;
+  std::map<std::string, KeptRow> kept;
+  for (const std::string& f : files) {
+    const CsvTable t = read_csv(f);
+    std::vector<int> col;
+    for (const std::string& name : results_columns()) col.push_back(t.column(name));
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      const std::string where = f + ":" + std::to_string(t.lines[r]);
+      auto cell = [&](int c) -> std::string { return c < static_cast<int>(t.rows[r].size()) ? t.rows[r][c] : ""; };
+      const std::string id = cell(col[0]);
+      const auto item = by_id.find(id);
+      if (item == by_id.end()) {
+        ++foreign;
+        continue;
+      }
+      const auto seen = kept.find(id);
+      if (seen != kept.end()) throw UscError(where + ": id " + id + " appears again (first at " + seen->second.where + ")");
+      const SweepItem& it = *item->second;
+      const std::pair<const char*, std::string> expect[] = {
+          {"index", std::to_string(it.index)}, {"env", it.env},     {"agent", it.agent},
+          {"label", it.label},                 {"seed", std::to_string(it.seed)}, {"steps", std::to_string(it.steps)}};
+      KeptRow k{{}, where};
+      for (size_t c = 0; c < col.size(); ++c) k.cells.push_back(cell(col[c]));
+      for (const auto& [name, want] : expect) {
+        const size_t c = static_cast<size_t>(
+            std::find(results_columns().begin(), results_columns().end(), name) - results_columns().begin());
+        if (k.cells[c] != want)
+          throw UscError(where + ": id " + id + ": " + name + " is '" + k.cells[c] + "', the manifest's item has '" +
+                         want + "'");
+      }
+      // Cells are copied as read; quote again what needs it (a scenario path with a comma).
+      for (std::string& v : k.cells) v = csv_field(v);
+      kept.emplace(id, std::move(k));
+    }
+  }
+  return kept;
+}
+
 }  // namespace
 
 const std::vector<std::string>& results_columns() {
@@ -33,15 +83,24 @@ const std::vector<std::string>& results_columns() {
   return cols;
 }
 
-CollectReport collect_sweep(const std::string& dir, const SweepManifest& m) {
+CollectReport collect_sweep(const std::string& dir, const SweepManifest& m, const std::vector<std::string>& keep) {
   CollectReport rep;
+  const std::map<std::string, KeptRow> kept = read_kept_rows(keep, m, rep.foreign);
   std::string csv;
   for (size_t i = 0; i < results_columns().size(); ++i) csv += (i ? "," : "") + results_columns()[i];
   csv += "\n";
   for (const auto& it : m.items) {
     const ItemPaths p = item_paths(dir, it);
     if (!std::filesystem::exists(p.result)) {
-      ++rep.missing;
+      const auto k = kept.find(it.id);
+      if (k == kept.end()) {
+        ++rep.missing;
+        continue;
+      }
+      for (size_t i = 0; i < k->second.cells.size(); ++i) csv += (i ? "," : "") + k->second.cells[i];
+      csv += "\n";
+      ++rep.rows;
+      ++rep.kept;
       continue;
     }
     nlohmann::json r;
