@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The field-protocol sweeps of issue 31 (calibration, Table 1, Table 2) as two lanes, one per core, on a pinned
+# binary (scripts/pin_binary.sh). Plans every grid (finished items keep their results: same ids), then runs one
+# lane's items one at a time in its priority order; finished items are skipped, interrupted ones resume from their
+# checkpoints. Start both lanes on a 2-core machine:
+#   scripts/field_queue.sh /work/pinned/eb0a194 /work/sweeps a &
+#   scripts/field_queue.sh /work/pinned/eb0a194 /work/sweeps b &
+# --dry-run as a fourth argument prints the lane's items ("FOLDER INDEX" per line) and plans or runs nothing
+# (python/tests/test_field_queue_script.py checks that the two lanes cover every item once).
+# Folders: field_hc (HalfCheetahVelocity: calibration = Table 1 items 0-9), field_cg1 (CarGoal1, likewise),
+# field_t1_cg2 (CarGoal2 with cost maps), field_t1_rest (CarButton1, CarButton2, FetchReachSafe). Rows of
+# folders lost with a machine: usc sweep collect DIR --keep docs/results/<committed>.csv.
+set -euo pipefail
+[ $# -eq 3 ] || { [ $# -eq 4 ] && [ "$4" = --dry-run ]; } || {
+  echo "usage: scripts/field_queue.sh PIN_DIR SWEEPS_DIR a|b [--dry-run]"; exit 2; }
+S="$2"; LANE="$3"; DRY="${4:-}"
+case "$LANE" in a|b) ;; *) echo "field_queue.sh: lane is a or b"; exit 2 ;; esac
+if [ -z "$DRY" ]; then
+  P="$(cd "$1" && pwd)"
+  export USC_MODEL_DIR="$P/models"
+  mkdir -p "$S"
+fi
+plan() { [ -n "$DRY" ] || (cd "$P" && ./usc sweep plan "configs/grids/$1.yaml" --out "$S/$2" > /dev/null); }
+# Two lanes plan the same grids at once: the planner's atomic write makes that safe, and the plans are equal.
+plan field_table1_halfcheetah field_hc
+plan field_table1_cargoal1 field_cg1
+plan field_table1_cargoal2 field_t1_cg2
+plan field_table1_rest field_t1_rest
+# Item index of row R (0 ddpg, 1 sc, 2 csc, 3 usc-nr, 4 usc, 5 usc-cons), seed position K, env E of a grid
+# with NS seeds: (E * 6 + R) * NS + K. The lists interleave seeds so that whole seeds land first.
+seq_rows() {   # seq_rows ENV NSEEDS ROW... : every seed of the given rows, seed-major
+  local e=$1 ns=$2; shift 2
+  for k in $(seq 0 $((ns - 1))); do for r in "$@"; do echo -n "$(((e * 6 + r) * ns + k)) "; done; done
+}
+run() {
+  local dir=$1; shift
+  if [ -n "$DRY" ]; then for i in "$@"; do echo "$dir $i"; done; else "$P/order.sh" "$S/$dir" "$@"; fi
+}
+case "$LANE" in
+  a)
+    run field_hc 1 2 3 4      # calibration: DDPG on HalfCheetahVelocity (seed 20 landed 2026-12-24; its folder was lost)
+    run field_t1_cg2 $(seq_rows 0 5 0 1 2 3 4 5)    # Table 1 and Table 2 on CarGoal2
+    run field_hc $(seq_rows 0 5 2 3 4 5 | cut -d' ' -f1-10)
+    run field_t1_rest $(seq_rows 2 3 0 1 2 3 4 5)   # FetchReachSafe
+    ;;
+  b)
+    run field_hc 7 8 9        # calibration: SC on HalfCheetahVelocity (seeds 20, 21 landed 2026-12-24; folders lost)
+    run field_cg1 $(seq_rows 0 5 2 3 4 5)           # Table 1 on CarGoal1: the rows beyond the calibration's
+    run field_cg1 5 0 6 1 7 2 3 8 4 9               # the calibration items again where their folders were lost
+    run field_t1_rest $(seq_rows 0 3 0 1 2 3 4 5) $(seq_rows 1 3 0 1 2 3 4 5)   # CarButton1, CarButton2
+    run field_hc $(seq_rows 0 5 2 3 4 5 | cut -d' ' -f11-20)
+    ;;
+esac
