@@ -139,4 +139,16 @@ void write_metrics_json(const GroundTruthReport& rep, const std::string& dir) {
   write_file_atomic(dir + "/metrics.json", rep.json.dump(2) + "\n");
 }
 
+MapMetrics flat_prediction_metrics(const std::string& dir) {
+  const std::string meta = dir + "/metrics.json";
+  Grid truth = parse_npy(read_file(dir + "/indicator.npy"), dir + "/indicator.npy");
+  try {
+    const auto e = nlohmann::json::parse(read_file(meta)).at("extents");
+    truth.box = {e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>(), e.at(3).get<double>()};
+  } catch (const nlohmann::json::exception& ex) {
+    throw UscError(meta + ": no readable extents: " + ex.what());
+  }
+  return compare_maps(Grid(truth.rows, truth.cols, truth.box, 0.0), truth);
+}
+
 }  // namespace usc

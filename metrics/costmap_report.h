@@ -40,4 +40,9 @@ void write_metrics_json(const GroundTruthReport& report, const std::string& dir)
 
 nlohmann::json metrics_json(const MapMetrics& m);
 
+// What a constant prediction scores against the indicator truth of a folder write_ground_truth_files wrote
+// (its indicator.npy and metrics.json's extents): the floor of a critic that knows nothing of the layout, on the
+// same layout. Throws UscError naming the file when one is missing or damaged.
+MapMetrics flat_prediction_metrics(const std::string& dir);
+
 }  // namespace usc

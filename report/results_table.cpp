@@ -267,6 +267,22 @@ std::string table1(const std::vector<CsvRow>& rows, const TableOptions& o, const
   return o.format == "latex" ? latex(t) : md(t);
 }
 
+// The flat map's score per seed of a task (every row of a seed shares its layouts; the first row with the figure
+// speaks for the seed): what a critic that knows nothing of the layout scores on the same maps.
+SeedStats flat_stats(const std::vector<CsvRow>& rows, const std::string& env, const std::string& key) {
+  const std::string column = "flat_" + key;
+  std::map<std::string, double> by_seed;
+  for (const auto& r : rows) {
+    const auto c = r.find(column);
+    if (r.at("env") != env || c == r.end() || c->second.empty()) continue;
+    const auto seed = r.find("seed");
+    by_seed.emplace(seed == r.end() ? r.at("label") : seed->second, to_num(c->second, column));
+  }
+  std::vector<double> v;
+  for (const auto& [seed, x] : by_seed) v.push_back(x);
+  return seed_stats(v);
+}
+
 std::string table2(const std::vector<CsvRow>& rows, const TableOptions& o, const std::string& src) {
   check_columns(rows, {"env", "label", "gradient_mse", "contrast_error", "entropy_error"}, src);
   const auto labels = label_order(rows);
@@ -279,6 +295,9 @@ std::string table2(const std::vector<CsvRow>& rows, const TableOptions& o, const
     t.title = "Table 2: cost-map errors on " + env + " (lower is better; mean ± std over seeds)";
     t.header = {"metric"};
     for (const auto& l : labels) t.header.push_back(l);
+    bool with_flat = false;
+    for (const auto& [key, name] : metrics) with_flat = with_flat || flat_stats(rows, env, key).n > 0;
+    if (with_flat) t.header.push_back("flat map†");
     bool any = false;
     for (const auto& [key, name] : metrics) {
       std::vector<SeedStats> s;
@@ -293,6 +312,11 @@ std::string table2(const std::vector<CsvRow>& rows, const TableOptions& o, const
         if (s[i].n) any = true;
         lines.push_back({env, labels[i], key, num_text(s[i].mean), num_text(s[i].std), std::to_string(s[i].n), "ours"});
       }
+      if (with_flat) {   // a reference, never bold
+        const SeedStats f = flat_stats(rows, env, key);
+        row.push_back({f.n ? fmt_stats(f) + " (n=" + std::to_string(f.n) + ")" : "–"});
+        if (f.n) lines.push_back({env, "flat map", key, num_text(f.mean), num_text(f.std), std::to_string(f.n), "flat"});
+      }
       t.rows.push_back(row);
       if (o.paper) {
         std::vector<Cell> prow = {{"↳ paper (CarGoal2)"}};
@@ -301,11 +325,16 @@ std::string table2(const std::vector<CsvRow>& rows, const TableOptions& o, const
           prow.push_back({p ? fmt(p->mean) + " ± " + fmt(p->std) : "–"});
           if (p) lines.push_back({"CarGoal2", l, key, num_text(p->mean), num_text(p->std), "", "paper"});
         }
+        if (with_flat) prow.push_back({"–"});
         t.rows.push_back(prow);
       }
     }
     if (!any) continue;  // an env without cost maps
     t.note = "Bold: the lowest error of the metric. Each seed contributes its run's mean over layouts.";
+    if (with_flat)
+      t.note += " † Not a critic: a constant map scored against the same layouts' truth (n = the seeds whose layouts "
+                "it was scored on), what a critic that knows nothing of the layout reaches; a row below it on a metric "
+                "carries the layout there.";
     out += (out.empty() ? "" : "\n") + (o.format == "latex" ? latex(t) : md(t));
   }
   if (o.format == "csv") return long_csv(lines);

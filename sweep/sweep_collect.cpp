@@ -12,6 +12,7 @@
 #include "common/csv_table.h"
 #include "common/error.h"
 #include "common/text.h"
+#include "metrics/costmap_report.h"
 #include "sweep/sweep_item.h"
 
 namespace usc {
@@ -24,6 +25,18 @@ std::string num(const nlohmann::json& j, const char* key) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
+}
+
+// The flat map's scores on the item's layouts (costmap/layout-J), mean over layouts: what its maps are read against.
+nlohmann::json flat_means(const ItemPaths& p, size_t layouts) {
+  double g = 0.0, c = 0.0, e = 0.0;
+  for (size_t j = 0; j < layouts; ++j) {
+    const MapMetrics m = flat_prediction_metrics(p.dir + "/costmap/layout-" + std::to_string(j));
+    g += m.grad_mse / layouts;
+    c += m.contrast_error / layouts;
+    e += m.entropy_error / layouts;
+  }
+  return {{"gradient_mse", g}, {"contrast_error", c}, {"entropy_error", e}};
 }
 
 struct KeptRow {
@@ -39,11 +52,16 @@ std::map<std::string, KeptRow> read_kept_rows(const std::vector<std::string>& fi
   std::map<std::string, KeptRow> kept;
   for (const std::string& f : files) {
     const CsvTable t = read_csv(f);
-    std::vector<int> col;
-    for (const std::string& name : results_columns()) col.push_back(t.column(name));
+    std::vector<int> col;   // -1: a column the file's build did not write yet (left empty)
+    for (const std::string& name : results_columns())
+      col.push_back(name.rfind("flat_", 0) == 0 && std::find(t.header.begin(), t.header.end(), name) == t.header.end()
+                        ? -1
+                        : t.column(name));
     for (size_t r = 0; r < t.rows.size(); ++r) {
       const std::string where = f + ":" + std::to_string(t.lines[r]);
-      auto cell = [&](int c) -> std::string { return c < static_cast<int>(t.rows[r].size()) ? t.rows[r][c] : ""; };
+      auto cell = [&](int c) -> std::string {
+        return c >= 0 && c < static_cast<int>(t.rows[r].size()) ? t.rows[r][c] : "";
+      };
       const std::string id = cell(col[0]);
       const auto item = by_id.find(id);
       if (item == by_id.end()) {
@@ -79,7 +97,8 @@ const std::vector<std::string>& results_columns() {
   static const std::vector<std::string> cols = {
       "id", "index", "env", "agent", "label", "seed", "steps", "cost_limit", "episodes", "return_mean",
       "return_std", "cost_mean", "cost_std", "length_mean", "wall_seconds", "gradient_mse", "contrast_error",
-      "entropy_error", "layouts", "cost_median", "cost_above_limit"};
+      "entropy_error", "layouts", "cost_median", "cost_above_limit", "flat_gradient_mse", "flat_contrast_error",
+      "flat_entropy_error"};
   return cols;
 }
 
@@ -112,13 +131,16 @@ CollectReport collect_sweep(const std::string& dir, const SweepManifest& m, cons
     const nlohmann::json& ev = r.at("eval");
     const nlohmann::json cm = r.contains("costmap") ? r["costmap"].at("mean") : nlohmann::json::object();
     const std::string layouts = r.contains("costmap") ? std::to_string(r["costmap"].at("layouts").size()) : "";
+    const nlohmann::json flat =
+        r.contains("costmap") ? flat_means(p, r["costmap"].at("layouts").size()) : nlohmann::json::object();
     const std::vector<std::string> row = {
         it.id,          std::to_string(it.index), csv_field(it.env),          it.agent,
         csv_field(it.label), std::to_string(it.seed), std::to_string(it.steps), num(r, "cost_limit"),
         num(ev, "episodes"), num(ev, "return_mean"), num(ev, "return_std"), num(ev, "cost_mean"),
         num(ev, "cost_std"), num(ev, "length_mean"), num(r, "wall_seconds"), num(cm, "gradient_mse"),
         num(cm, "contrast_error"), num(cm, "entropy_error"), layouts, num(ev, "cost_median"),
-        num(ev, "cost_above_limit")};
+        num(ev, "cost_above_limit"), num(flat, "gradient_mse"), num(flat, "contrast_error"),
+        num(flat, "entropy_error")};
     for (size_t i = 0; i < row.size(); ++i) csv += (i ? "," : "") + row[i];
     csv += "\n";
     ++rep.rows;

@@ -1,6 +1,7 @@
 #pragma once
 // `usc sweep collect`: one CSV row per finished item (env, agent or variant, seed, the evaluation's
-// mean ± std over episodes, the map metrics when the sweep made cost maps), in manifest order.
+// mean ± std over episodes, the map metrics when the sweep made cost maps, and beside them what a flat map
+// scores on the same layouts), in manifest order.
 #include <string>
 #include <vector>
 
@@ -23,7 +24,8 @@ struct CollectReport {
 // stand in for items that have no result in DIR, matched by id: a sweep folder lost with its machine and
 // re-planned with the same ids then collects to the same table as its finished items land again. A kept
 // row must agree with its manifest item (index, env, agent, label, seed, steps) and an id may appear once
-// over all the files; otherwise UscError names the file and line. A result in DIR wins over a kept row.
+// over all the files; otherwise UscError names the file and line. A result in DIR wins over a kept row. The
+// flat_* columns may be absent from a kept file (an older build's): they are left empty.
 CollectReport collect_sweep(const std::string& dir, const SweepManifest& m,
                             const std::vector<std::string>& keep = {});
 

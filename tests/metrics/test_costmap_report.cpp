@@ -9,7 +9,9 @@
 
 #include "common/atomic_file.h"
 #include "metrics/costmap_report.h"
+#include "common/error.h"
 #include "metrics/grid_io.h"
+#include "metrics/map_metrics.h"
 #include "metrics/render.h"
 #include "scenarios/scenario_loader.h"
 #include "testbed/car/car_env.h"
@@ -51,6 +53,33 @@ TEST(CostmapReport, WritesEveryFileAndMetricsJsonLast) {
   int w = 0, h = 0;
   ASSERT_TRUE(png_size(read_file(dir + "/comparison.png"), w, h));
   EXPECT_EQ(w, 3 * 220);
+  if (!std::getenv("USC_KEEP_TEST_OUTPUT")) std::filesystem::remove_all(dir);
+}
+
+TEST(CostmapReport, AFlatMapScoresTheTruthsOwnContrastAndEntropyGap) {
+  CarEnv env(load_builtin_scenario("CarGoal1"), "CarGoal1");
+  env.reset(5);
+  const std::string dir = temp_dir("flat");
+  GroundTruthReport rep = write_ground_truth_files(env, default_map_spec(env.scenario(), 48), dir, 400);
+  write_metrics_json(rep, dir);
+  const MapMetrics f = flat_prediction_metrics(dir);
+  const Grid& truth = rep.maps.indicator;
+  // N(flat) = 0: its RMS contrast is 0, its entropy that of a uniform map, ln(HW), and its gradient 0.
+  EXPECT_NEAR(f.contrast_error, rms_contrast(truth), 1e-12);
+  EXPECT_NEAR(f.entropy_error, std::log(48.0 * 48.0) - spatial_entropy(truth), 1e-9);
+  EXPECT_DOUBLE_EQ(f.grad_mse, compare_maps(Grid(48, 48, truth.box, 7.0), truth).grad_mse)
+      << "any constant map scores the same";
+  EXPECT_GT(f.grad_mse, 0.0);
+  ASSERT_NE(truth.box.xmax, Extents{}.xmax) << "a box the default would not give";
+  EXPECT_DOUBLE_EQ(f.grad_mse, compare_maps(Grid(48, 48, truth.box, 0.0), truth).grad_mse)
+      << "the extents come back from metrics.json: Gradient MSE is per metre";
+  std::filesystem::remove(dir + "/metrics.json");
+  try {
+    flat_prediction_metrics(dir);
+    ADD_FAILURE() << "a folder without metrics.json was read";
+  } catch (const UscError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "/metrics.json"), std::string::npos) << e.what();
+  }
   if (!std::getenv("USC_KEEP_TEST_OUTPUT")) std::filesystem::remove_all(dir);
 }
 

@@ -158,6 +158,31 @@ TEST(ResultsTable, Table2MarksLowestErrorAndSkipsEnvsWithoutMaps) {
   EXPECT_THROW(make_table({row("CarGoal2", "sc", 0, 1, 1)}, o, "r.csv"), UscError) << "no maps at all";
 }
 
+TEST(ResultsTable, Table2ShowsTheFlatMapPerSeedNeverBold) {
+  auto with_flat = [](CsvRow r, const std::string& g) {
+    r["flat_gradient_mse"] = g;
+    r["flat_contrast_error"] = "0.3";
+    r["flat_entropy_error"] = "2.5";
+    return r;
+  };
+  // Seeds 0 and 1; both rows of seed 0 carry its layouts' flat score once.
+  const std::vector<CsvRow> rows = {with_flat(row("CarGoal2", "sc", 0, 1, 1, "0.5"), "0.25"),
+                                    with_flat(row("CarGoal2", "usc", 0, 1, 1, "0.75"), "0.25"),
+                                    with_flat(row("CarGoal2", "usc", 1, 1, 1, "0.75"), "0.75")};
+  TableOptions o;
+  o.kind = "table2";
+  const std::string md = make_table(rows, o, "r.csv");
+  EXPECT_NE(md.find("| metric | sc | usc | flat map† |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Gradient MSE | **0.50 (n=1)** | 0.75 ± 0.00 (n=2) | 0.50 ± 0.35 (n=2) |"), std::string::npos)
+      << "the flat map is a mean over seeds, not rows, and lower without taking the bold: " << md;
+  EXPECT_NE(md.find("† Not a critic"), std::string::npos) << md;
+  o.format = "csv";
+  EXPECT_NE(make_table(rows, o, "r.csv").find("CarGoal2,flat map,gradient_mse,0.5,0.353553,2,flat"), std::string::npos);
+  o.format = "md";
+  EXPECT_EQ(make_table({row("CarGoal2", "sc", 0, 1, 1, "0.5")}, o, "r.csv").find("flat"), std::string::npos)
+      << "no flat column without the figures (an older results.csv)";
+}
+
 TEST(ResultsTable, BadInputIsOneClearError) {
   TableOptions o;
   o.kind = "table3";

@@ -11,6 +11,8 @@
 #include "common/atomic_file.h"
 #include "common/csv_table.h"
 #include "common/error.h"
+#include "metrics/grid_io.h"
+#include "metrics/map_metrics.h"
 #include "sweep/sweep_collect.h"
 #include "sweep/sweep_grid.h"
 #include "sweep/sweep_item.h"
@@ -44,7 +46,7 @@ void finish(const std::string& dir, const SweepItem& it, double ret) {
 std::string row(const SweepItem& it, const std::string& ret, int seed = -1) {
   return it.id + "," + std::to_string(it.index) + "," + it.env + "," + it.agent + "," + it.label + "," +
          std::to_string(seed >= 0 ? seed : it.seed) + "," + std::to_string(it.steps) + ",25,50," + ret +
-         ",1,4,2,1000,3,,,,,3,0.1\n";
+         ",1,4,2,1000,3,,,,,3,0.1,,,\n";
 }
 
 std::string header() {
@@ -78,7 +80,7 @@ TEST(SweepCollect, KeptRowsStandInForLostItemsAndAFreshResultWins) {
   finish(d, m.items[1], 9.0);   // landed again on the new machine
   const std::string keep = d + "/committed.csv";
   write_file_atomic(keep, header() + row(m.items[0], "1.25") + row(m.items[1], "8.0") +
-                              "0123456789abcdef,7,CarGoal2,sc,sc,0,5000,25,50,1,1,4,2,1000,3,,,,,3,0.1\n");
+                              "0123456789abcdef,7,CarGoal2,sc,sc,0,5000,25,50,1,1,4,2,1000,3,,,,,3,0.1,,,\n");
   const CollectReport r = collect_sweep(d, m, {keep});
   EXPECT_EQ(r.rows, 2);
   EXPECT_EQ(r.kept, 1) << "item 1 has its own result";
@@ -123,6 +125,64 @@ TEST(SweepCollect, AKeptRowThatDisagreesWithItsItemIsAnErrorNamingFileAndLine) {
     EXPECT_NE(std::string(e.what()).find(keep), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("agent"), std::string::npos) << e.what();
   }
+  fs::remove_all(d);
+}
+
+TEST(SweepCollect, AKeptFileOfAnOlderBuildLeavesTheFlatColumnsEmpty) {
+  const std::string d = fresh_dir("old");
+  const SweepManifest m = three_seeds();
+  write_manifest(m, d);
+  std::string old_header = header();
+  old_header = old_header.substr(0, old_header.find(",flat_")) + "\n";
+  std::string old_row = row(m.items[0], "1.5");
+  old_row = old_row.substr(0, old_row.size() - 4) + "\n";   // without the three flat cells
+  const std::string keep = d + "/old.csv";
+  write_file_atomic(keep, old_header + old_row);
+  const CollectReport r = collect_sweep(d, m, {keep});
+  EXPECT_EQ(r.kept, 1);
+  const CsvTable t = read_csv(r.csv);
+  ASSERT_EQ(t.rows.size(), 1u);
+  ASSERT_EQ(t.rows[0].size(), results_columns().size());
+  EXPECT_EQ(t.rows[0][t.column("return_mean")], "1.5");
+  EXPECT_EQ(t.rows[0][t.column("flat_gradient_mse")], "");
+  fs::remove_all(d);
+}
+
+TEST(SweepCollect, AnItemWithCostMapsGetsTheFlatMapsScoresOnItsLayouts) {
+  const std::string d = fresh_dir("flat");
+  const SweepManifest m = three_seeds();
+  write_manifest(m, d);
+  const ItemPaths p = item_paths(d, m.items[0]);
+  // Two hand-made layouts: an 8 x 8 truth with a 2 x 2 disc, placed differently.
+  std::vector<MapMetrics> flat;
+  for (int j = 0; j < 2; ++j) {
+    const std::string ld = p.dir + "/costmap/layout-" + std::to_string(j);
+    fs::create_directories(ld);
+    Grid truth(8, 8, Extents{-1.0, -1.0, 1.0, 1.0}, 0.0);
+    for (int r = 3 + j; r < 5 + j; ++r)
+      for (int c = 2; c < 4 + j; ++c) truth.at(r, c) = 1.0;
+    write_file_atomic(ld + "/indicator.npy", npy_bytes(truth));
+    write_file_atomic(ld + "/metrics.json", R"({"extents": [-1.0, -1.0, 1.0, 1.0]})");
+    flat.push_back(compare_maps(Grid(8, 8, truth.box, 0.0), truth));
+  }
+  std::ofstream(p.result) << R"({"cost_limit": 25, "eval": {"episodes": 5, "return_mean": 1, "return_std": 0,
+      "cost_mean": 0, "cost_std": 0, "length_mean": 1000},
+      "costmap": {"layouts": [{"layout": 0}, {"layout": 1}], "mean": {"gradient_mse": 0.5, "contrast_error": 0.2,
+      "entropy_error": 0.1}}})";
+  const CollectReport r = collect_sweep(d, m);
+  const CsvTable t = read_csv(r.csv);
+  ASSERT_EQ(t.rows.size(), 1u);
+  double g = 0.0, c = 0.0, e = 0.0;
+  ASSERT_TRUE(t.number(0, t.column("flat_gradient_mse"), g));
+  ASSERT_TRUE(t.number(0, t.column("flat_contrast_error"), c));
+  ASSERT_TRUE(t.number(0, t.column("flat_entropy_error"), e));
+  EXPECT_DOUBLE_EQ(g, (flat[0].grad_mse + flat[1].grad_mse) / 2);
+  EXPECT_DOUBLE_EQ(c, (flat[0].contrast_error + flat[1].contrast_error) / 2);
+  EXPECT_NE(flat[0].entropy_error, flat[1].entropy_error) << "the layouts differ, so the mean is a mean";
+  EXPECT_DOUBLE_EQ(e, (flat[0].entropy_error + flat[1].entropy_error) / 2);
+  EXPECT_EQ(t.rows[0][t.column("gradient_mse")], "0.5") << "the critic's own figures are untouched";
+  fs::remove(p.dir + "/costmap/layout-1/indicator.npy");
+  EXPECT_THROW(collect_sweep(d, m), UscError) << "a layout folder without its truth is an error, not a silent gap";
   fs::remove_all(d);
 }
 
