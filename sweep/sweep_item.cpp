@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "testbed/registry.h"
 #include "train/checkpoint_store.h"
 #include "train/eval_files.h"
 #include "train/evaluate.h"
@@ -81,13 +82,13 @@ nlohmann::json train_or_resume(const SweepItem& it, const ItemPaths& p, const st
 nlohmann::json eval_json(const EvalReport& r) { return eval_figures_json(r.summary, r.tail); }
 
 // Table 2's metrics for one run: each layout has its own ground truth; the item reports their mean.
-nlohmann::json costmaps(const SweepItem& it, const ItemPaths& p) {
+nlohmann::json costmaps(const ItemPaths& p, int layouts, int grid) {
   RunCostmapOptions o;
   o.run_dir = p.run;
   o.out_dir = p.dir + "/costmap";
-  o.grid = it.costmap_grid;
-  const nlohmann::json m = costmap_layouts_for_run(o, it.costmap_layouts);
-  return {{"layouts", m.at("layouts")}, {"mean", m.at("mean")}, {"std", m.at("std")}, {"grid", it.costmap_grid}};
+  o.grid = grid;
+  const nlohmann::json m = costmap_layouts_for_run(o, layouts);
+  return {{"layouts", m.at("layouts")}, {"mean", m.at("mean")}, {"std", m.at("std")}, {"grid", grid}};
 }
 
 }  // namespace
@@ -160,7 +161,7 @@ ItemOutcome run_sweep_item(const std::string& sweep_dir, const SweepItem& it, co
                              {"eval", eval_json(ev)}, {"eval_seed", ev.seed},
                              {"final_test", final_json.value("final_test", nlohmann::json())},
                              {"parameter_hash", final_json.value("parameter_hash", "")}};
-    if (it.costmap_layouts > 0) result["costmap"] = costmaps(it, p);
+    if (it.costmap_layouts > 0) result["costmap"] = costmaps(p, it.costmap_layouts, it.costmap_grid);
     const double here = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_after_training).count();
     // Training time accumulates over resumed attempts (final.json); the rest is this attempt's.
     result["wall_seconds"] = final_json.value("wall_time_s", 0.0) + here;
@@ -175,6 +176,25 @@ ItemOutcome run_sweep_item(const std::string& sweep_dir, const SweepItem& it, co
     if (error_text) *error_text = e.what();
     return ItemOutcome::Failed;
   }
+}
+
+bool add_item_costmaps(const std::string& sweep_dir, const SweepItem& it, int layouts, int grid) {
+  if (layouts < 1) throw InputError("layouts", "layouts: must be >= 1, got " + std::to_string(layouts));
+  const ItemPaths p = item_paths(sweep_dir, it);
+  if (!is_car_env(it.env) || !fs::exists(p.result)) return false;
+  const ItemLock lock(p.lock);
+  if (!lock.held()) return false;
+  nlohmann::json result;
+  try {
+    result = nlohmann::json::parse(read_file(p.result));
+  } catch (const nlohmann::json::exception& e) {
+    throw UscError(p.result + ": damaged result: " + e.what());
+  }
+  if (result.contains("costmap")) return false;
+  result["costmap"] = costmaps(p, layouts, grid);
+  result["costmap_added"] = true;   // made after the run, not by its plan
+  write_file_atomic(p.result, result.dump(1) + "\n");
+  return true;
 }
 
 }  // namespace usc

@@ -2,8 +2,6 @@
 // results.csv for items whose run folder is gone (matched by id, checked against the manifest).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -17,18 +15,14 @@
 #include "sweep/sweep_grid.h"
 #include "sweep/sweep_item.h"
 #include "sweep/sweep_plan.h"
+#include "tests/sweep/fresh_dir.h"
 
 namespace usc {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("usc_sweep_collect_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+std::string fresh_dir(const std::string& name) { return fresh_sweep_dir("collect", name); }
 
 SweepManifest three_seeds() {
   return plan_sweep(parse_grid("name: t\nenvs: [CarGoal1]\nagents: [sc]\nseeds: [0, 1, 2]\nsteps: 5000\n", "g.yaml"));

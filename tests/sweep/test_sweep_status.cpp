@@ -12,6 +12,7 @@
 #include "sweep/sweep_item.h"
 #include "sweep/sweep_plan.h"
 #include "sweep/sweep_status.h"
+#include "tests/sweep/fresh_dir.h"
 #include "train/checkpoint_store.h"
 
 namespace usc {
@@ -19,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("usc_sweep_status_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+std::string fresh_dir(const std::string& name) { return fresh_sweep_dir("status", name); }
 
 const char* kHeader = "TotalEnvSteps,Episodes,Metrics/EpRet,Metrics/EpCost\n";
 
