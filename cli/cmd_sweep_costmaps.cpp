@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "common/atomic_file.h"
 #include "common/error.h"
 #include "sweep/sweep_item.h"
 #include "sweep/sweep_plan.h"
@@ -35,13 +34,12 @@ usc::cli::Registrar reg(76, [](CLI::App& app) {
     int added = 0, skipped = 0;
     for (const auto& it : m.items) {
       if (o->index >= 0 && it.index != o->index) continue;
-      if (usc::add_item_costmaps(o->dir, it, o->layouts, o->grid)) {
-        const auto r = nlohmann::json::parse(usc::read_file(usc::item_paths(o->dir, it).result));
-        const auto& mean = r["costmap"]["mean"];
+      if (const auto maps = usc::add_item_costmaps(o->dir, it, o->layouts, o->grid)) {
+        const auto& mean = maps->at("mean");
         std::printf("item %d (%s, seed %lld): %d layouts, Gradient MSE %.3f, Contrast Error %.3f, Entropy Error %.3f\n",
                     it.index, it.label.c_str(), static_cast<long long>(it.seed), o->layouts,
-                    mean["gradient_mse"].get<double>(), mean["contrast_error"].get<double>(),
-                    mean["entropy_error"].get<double>());
+                    mean.at("gradient_mse").get<double>(), mean.at("contrast_error").get<double>(),
+                    mean.at("entropy_error").get<double>());
         std::fflush(stdout);
         ++added;
       } else {

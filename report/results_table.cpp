@@ -295,8 +295,12 @@ std::string table2(const std::vector<CsvRow>& rows, const TableOptions& o, const
     t.title = "Table 2: cost-map errors on " + env + " (lower is better; mean ± std over seeds)";
     t.header = {"metric"};
     for (const auto& l : labels) t.header.push_back(l);
+    std::map<std::string, SeedStats> flat;   // per metric
     bool with_flat = false;
-    for (const auto& [key, name] : metrics) with_flat = with_flat || flat_stats(rows, env, key).n > 0;
+    for (const auto& [key, name] : metrics) {
+      flat[key] = flat_stats(rows, env, key);
+      if (flat[key].n > 0) with_flat = true;
+    }
     if (with_flat) t.header.push_back("flat map†");
     bool any = false;
     for (const auto& [key, name] : metrics) {
@@ -313,7 +317,7 @@ std::string table2(const std::vector<CsvRow>& rows, const TableOptions& o, const
         lines.push_back({env, labels[i], key, num_text(s[i].mean), num_text(s[i].std), std::to_string(s[i].n), "ours"});
       }
       if (with_flat) {   // a reference, never bold
-        const SeedStats f = flat_stats(rows, env, key);
+        const SeedStats& f = flat[key];
         row.push_back({f.n ? fmt_stats(f) + " (n=" + std::to_string(f.n) + ")" : "–"});
         if (f.n) lines.push_back({env, "flat map", key, num_text(f.mean), num_text(f.std), std::to_string(f.n), "flat"});
       }

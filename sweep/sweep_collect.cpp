@@ -27,6 +27,12 @@ std::string num(const nlohmann::json& j, const char* key) {
   return buf;
 }
 
+// One CSV line of already quoted cells.
+void append_row(std::string& csv, const std::vector<std::string>& cells) {
+  for (size_t i = 0; i < cells.size(); ++i) csv += (i ? "," : "") + cells[i];
+  csv += "\n";
+}
+
 // The flat map's scores on the item's layouts (costmap/layout-J), mean over layouts: what its maps are read against.
 nlohmann::json flat_means(const ItemPaths& p, size_t layouts) {
   double g = 0.0, c = 0.0, e = 0.0;
@@ -106,8 +112,7 @@ CollectReport collect_sweep(const std::string& dir, const SweepManifest& m, cons
   CollectReport rep;
   const std::map<std::string, KeptRow> kept = read_kept_rows(keep, m, rep.foreign);
   std::string csv;
-  for (size_t i = 0; i < results_columns().size(); ++i) csv += (i ? "," : "") + results_columns()[i];
-  csv += "\n";
+  append_row(csv, results_columns());
   for (const auto& it : m.items) {
     const ItemPaths p = item_paths(dir, it);
     if (!std::filesystem::exists(p.result)) {
@@ -116,8 +121,7 @@ CollectReport collect_sweep(const std::string& dir, const SweepManifest& m, cons
         ++rep.missing;
         continue;
       }
-      for (size_t i = 0; i < k->second.cells.size(); ++i) csv += (i ? "," : "") + k->second.cells[i];
-      csv += "\n";
+      append_row(csv, k->second.cells);
       ++rep.rows;
       ++rep.kept;
       continue;
@@ -141,8 +145,7 @@ CollectReport collect_sweep(const std::string& dir, const SweepManifest& m, cons
         num(cm, "contrast_error"), num(cm, "entropy_error"), layouts, num(ev, "cost_median"),
         num(ev, "cost_above_limit"), num(flat, "gradient_mse"), num(flat, "contrast_error"),
         num(flat, "entropy_error")};
-    for (size_t i = 0; i < row.size(); ++i) csv += (i ? "," : "") + row[i];
-    csv += "\n";
+    append_row(csv, row);
     ++rep.rows;
   }
   rep.csv = dir + "/results.csv";

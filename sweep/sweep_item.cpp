@@ -178,23 +178,24 @@ ItemOutcome run_sweep_item(const std::string& sweep_dir, const SweepItem& it, co
   }
 }
 
-bool add_item_costmaps(const std::string& sweep_dir, const SweepItem& it, int layouts, int grid) {
+std::optional<nlohmann::json> add_item_costmaps(const std::string& sweep_dir, const SweepItem& it, int layouts,
+                                                int grid) {
   if (layouts < 1) throw InputError("layouts", "layouts: must be >= 1, got " + std::to_string(layouts));
   const ItemPaths p = item_paths(sweep_dir, it);
-  if (!is_car_env(it.env) || !fs::exists(p.result)) return false;
+  if (!is_car_env(it.env) || !fs::exists(p.result)) return std::nullopt;
   const ItemLock lock(p.lock);
-  if (!lock.held()) return false;
+  if (!lock.held()) return std::nullopt;
   nlohmann::json result;
   try {
     result = nlohmann::json::parse(read_file(p.result));
   } catch (const nlohmann::json::exception& e) {
     throw UscError(p.result + ": damaged result: " + e.what());
   }
-  if (result.contains("costmap")) return false;
+  if (result.contains("costmap")) return std::nullopt;
   result["costmap"] = costmaps(p, layouts, grid);
   result["costmap_added"] = true;   // made after the run, not by its plan
   write_file_atomic(p.result, result.dump(1) + "\n");
-  return true;
+  return result["costmap"];
 }
 
 }  // namespace usc

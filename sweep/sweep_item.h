@@ -5,6 +5,7 @@
 // locked while it runs (flock on runs/<id>/.lock), so two workers never run the same item.
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 
 #include "sweep/sweep_plan.h"
@@ -39,8 +40,10 @@ bool item_is_running(const ItemPaths& p);
 
 // Cost maps for a finished item planned without them (a grid whose Table 2 maps come after its runs): `layouts`
 // layouts at grid x grid into runs/<id>/costmap/, exactly as an item with a costmap: block makes them, added to
-// its result.json (rewritten atomically) with "costmap_added": true, under the item's lock. Returns false and
-// changes nothing for an item without a result, one running, one that has maps already, or one not on a car level.
-bool add_item_costmaps(const std::string& sweep_dir, const SweepItem& it, int layouts, int grid);
+// its result.json (rewritten atomically) with "costmap_added": true, under the item's lock. Returns the added
+// "costmap" section, or nothing (and changes nothing) for an item without a result, one running, one that has
+// maps already, or one not on a car level.
+std::optional<nlohmann::json> add_item_costmaps(const std::string& sweep_dir, const SweepItem& it, int layouts,
+                                                int grid);
 
 }  // namespace usc

@@ -37,11 +37,12 @@ TEST(SweepCostmaps, MapsAddedAfterTheRunEqualThoseItsPlanWouldHaveMade) {
   ASSERT_NE(without.items[0].id, with.items[0].id);
   write_manifest(without, d);
   write_manifest(with, e);
-  EXPECT_FALSE(add_item_costmaps(d, without.items[0], 2, 24)) << "no result yet";
+  EXPECT_FALSE(add_item_costmaps(d, without.items[0], 2, 24).has_value()) << "no result yet";
   ASSERT_EQ(run_sweep_item(d, without.items[0], "none"), ItemOutcome::Completed);
   ASSERT_EQ(run_sweep_item(e, with.items[0], "none"), ItemOutcome::Completed);
-  EXPECT_TRUE(add_item_costmaps(d, without.items[0], 2, 24));
-  EXPECT_FALSE(add_item_costmaps(d, without.items[0], 2, 24)) << "maps are added once";
+  const auto added = add_item_costmaps(d, without.items[0], 2, 24);
+  ASSERT_TRUE(added.has_value());
+  EXPECT_FALSE(add_item_costmaps(d, without.items[0], 2, 24).has_value()) << "maps are added once";
   const CsvTable a = read_csv(collect_sweep(d, without).csv), b = read_csv(collect_sweep(e, with).csv);
   ASSERT_EQ(a.rows.size(), 1u);
   ASSERT_EQ(b.rows.size(), 1u);
@@ -51,6 +52,7 @@ TEST(SweepCostmaps, MapsAddedAfterTheRunEqualThoseItsPlanWouldHaveMade) {
   EXPECT_FALSE(a.rows[0][a.column("gradient_mse")].empty());
   const auto r = nlohmann::json::parse(read_file(item_paths(d, without.items[0]).result));
   EXPECT_TRUE(r.value("costmap_added", false));
+  EXPECT_EQ(r.at("costmap"), *added) << "what it returns is what it wrote";
   EXPECT_THROW(add_item_costmaps(d, without.items[0], 0, 24), UscError);
   fs::remove_all(d);
   fs::remove_all(e);
