@@ -8,7 +8,8 @@
 # --dry-run as a fourth argument prints the lane's items ("FOLDER INDEX" per line) and plans or runs nothing
 # (python/tests/test_field_queue_script.py checks that the two lanes cover every item once).
 # Folders: field_hc (HalfCheetahVelocity: calibration = Table 1 items 0-9), field_cg1 (CarGoal1, likewise),
-# field_t1_cg2 (CarGoal2 with cost maps), field_t1_rest (CarButton1, CarButton2, FetchReachSafe). Rows of
+# field_t1_cg2 (CarGoal2 with cost maps), field_t1_rest (CarButton1, CarButton2, FetchReachSafe), field_width (item 1's
+# 256x256 check on CarGoal1: ddpg and sc, seeds 20-21, about 4 h of a core each, resumed over sittings). Rows of
 # folders lost with a machine: usc sweep collect DIR --keep docs/results/<committed>.csv.
 set -euo pipefail
 [ $# -eq 3 ] || { [ $# -eq 4 ] && [ "$4" = --dry-run ]; } || {
@@ -26,6 +27,7 @@ plan field_table1_halfcheetah field_hc
 plan field_table1_cargoal1 field_cg1
 plan field_table1_cargoal2 field_t1_cg2
 plan field_table1_rest field_t1_rest
+plan field_width_check field_width
 # Item index of row R (0 ddpg, 1 sc, 2 csc, 3 usc-nr, 4 usc, 5 usc-cons), seed position K, env E of a grid
 # with NS seeds: (E * 6 + R) * NS + K. The lists interleave seeds so that whole seeds land first.
 seq_rows() {   # seq_rows ENV NSEEDS ROW... : every seed of the given rows, seed-major
@@ -40,6 +42,7 @@ case "$LANE" in
   a)
     run field_hc 1 2 3 4      # calibration: DDPG on HalfCheetahVelocity (seed 20 landed 2026-12-24; its folder was lost)
     run field_t1_cg2 $(seq_rows 0 5 0 1 2 3 4 5)    # Table 1 and Table 2 on CarGoal2
+    run field_width 0 2       # the 256x256 check, seed 20: ddpg, sc
     run field_hc $(seq_rows 0 5 2 3 4 5 | cut -d' ' -f1-10)
     run field_t1_rest $(seq_rows 2 3 0 1 2 3 4 5)   # FetchReachSafe
     ;;
@@ -47,6 +50,7 @@ case "$LANE" in
     run field_hc 7 8 9        # calibration: SC on HalfCheetahVelocity (seeds 20, 21 landed 2026-12-24; folders lost)
     run field_cg1 $(seq_rows 0 5 2 3 4 5)           # Table 1 on CarGoal1: the rows beyond the calibration's
     run field_cg1 5 0 6 1 7 2 3 8 4 9               # the calibration items again where their folders were lost
+    run field_width 1 3       # the 256x256 check, seed 21: ddpg, sc
     run field_t1_rest $(seq_rows 0 3 0 1 2 3 4 5) $(seq_rows 1 3 0 1 2 3 4 5)   # CarButton1, CarButton2
     run field_hc $(seq_rows 0 5 2 3 4 5 | cut -d' ' -f11-20)
     ;;

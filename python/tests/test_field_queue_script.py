@@ -8,7 +8,8 @@ from collections import Counter
 from conftest import SOURCE_DIR, run_usc
 
 FOLDERS = {"field_hc": "field_table1_halfcheetah", "field_cg1": "field_table1_cargoal1",
-           "field_t1_cg2": "field_table1_cargoal2", "field_t1_rest": "field_table1_rest"}
+           "field_t1_cg2": "field_table1_cargoal2", "field_t1_rest": "field_table1_rest",
+           "field_width": "field_width_check"}
 LANDED = {("field_hc", 0), ("field_hc", 5), ("field_hc", 6)}   # DDPG seed 20, SC seeds 20-21 (2026-12-24)
 
 
