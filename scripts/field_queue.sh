@@ -11,6 +11,9 @@
 # field_t1_cg2 (CarGoal2 with cost maps), field_t1_rest (CarButton1, CarButton2, FetchReachSafe), field_width (item 1's
 # 256x256 check on CarGoal1: ddpg and sc, seeds 20-21, about 4 h of a core each, resumed over sittings). Rows of
 # folders lost with a machine: usc sweep collect DIR --keep docs/results/<committed>.csv.
+# An item with a row in a committed rows file (docs/results/field_*.csv of this checkout, or of the folder
+# USC_KEPT_ROWS names; scripts/committed_row.py) is skipped, so a re-planned folder on a new machine runs only what
+# has not landed. On field_cg1 a row counts only with its cost maps, which is why its calibration items run again.
 set -euo pipefail
 [ $# -eq 3 ] || { [ $# -eq 4 ] && [ "$4" = --dry-run ]; } || {
   echo "usage: scripts/field_queue.sh PIN_DIR SWEEPS_DIR a|b [--dry-run]"; exit 2; }
@@ -34,22 +37,30 @@ seq_rows() {   # seq_rows ENV NSEEDS ROW... : every seed of the given rows, seed
   local e=$1 ns=$2; shift 2
   for k in $(seq 0 $((ns - 1))); do for r in "$@"; do echo -n "$(((e * 6 + r) * ns + k)) "; done; done
 }
-run() {
-  local dir=$1; shift
-  if [ -n "$DRY" ]; then for i in "$@"; do echo "$dir $i"; done; else "$P/order.sh" "$S/$dir" "$@"; fi
+KEPT="${USC_KEPT_ROWS:-$(cd "$(dirname "$0")/.." && pwd)/docs/results}"
+COMMITTED="$(cd "$(dirname "$0")" && pwd)/committed_row.py"
+run() {   # run FOLDER INDEX...: field_cg1's rows count as landed only with their cost maps (Table 2's CarGoal1)
+  local dir=$1 maps=""; shift
+  [ "$dir" = field_cg1 ] && maps=--maps
+  for i in "$@"; do
+    if [ -n "$DRY" ]; then echo "$dir $i"
+    elif python3 "$COMMITTED" "$S/$dir/manifest.json" "$i" "$KEPT" $maps; then
+      echo "$(date -Is) $dir item $i: its row is committed in $KEPT, skipped"
+    else "$P/order.sh" "$S/$dir" "$i"; fi
+  done
 }
 case "$LANE" in
   a)
-    run field_hc 1 2 3 4      # calibration: DDPG on HalfCheetahVelocity (seed 20 landed 2026-12-24; its folder was lost)
+    run field_hc 0 1 2 3 4    # calibration: DDPG on HalfCheetahVelocity, seeds 20-24
     run field_t1_cg2 $(seq_rows 0 5 0 1 2 3 4 5)    # Table 1 and Table 2 on CarGoal2
     run field_width 0 2       # the 256x256 check, seed 20: ddpg, sc
     run field_hc $(seq_rows 0 5 2 3 4 5 | cut -d' ' -f1-10)
     run field_t1_rest $(seq_rows 2 3 0 1 2 3 4 5)   # FetchReachSafe
     ;;
   b)
-    run field_hc 7 8 9        # calibration: SC on HalfCheetahVelocity (seeds 20, 21 landed 2026-12-24; folders lost)
+    run field_hc 5 6 7 8 9    # calibration: SC on HalfCheetahVelocity, seeds 20-24
     run field_cg1 $(seq_rows 0 5 2 3 4 5)           # Table 1 on CarGoal1: the rows beyond the calibration's
-    run field_cg1 5 0 6 1 7 2 3 8 4 9               # the calibration items again where their folders were lost
+    run field_cg1 5 0 6 1 7 2 3 8 4 9               # the calibration items again, for their cost maps
     run field_width 1 3       # the 256x256 check, seed 21: ddpg, sc
     run field_t1_rest $(seq_rows 0 3 0 1 2 3 4 5) $(seq_rows 1 3 0 1 2 3 4 5)   # CarButton1, CarButton2
     run field_hc $(seq_rows 0 5 2 3 4 5 | cut -d' ' -f11-20)

@@ -1,21 +1,22 @@
-"""scripts/field_queue.sh: its two lanes together run every item of the field-protocol grids exactly once, apart
-from the HalfCheetahVelocity calibration items that landed before the queue existed (their rows are committed)."""
+"""scripts/field_queue.sh: its two lanes together run every item of the field-protocol grids exactly once, and a
+lane skips the items whose rows are committed (on field_cg1: committed with their cost maps)."""
 
 import json
+import os
 import subprocess
 from collections import Counter
 
-from conftest import SOURCE_DIR, run_usc
+from conftest import SOURCE_DIR, USC, run_usc
 
 FOLDERS = {"field_hc": "field_table1_halfcheetah", "field_cg1": "field_table1_cargoal1",
            "field_t1_cg2": "field_table1_cargoal2", "field_t1_rest": "field_table1_rest",
            "field_width": "field_width_check"}
-LANDED = {("field_hc", 0), ("field_hc", 5), ("field_hc", 6)}   # DDPG seed 20, SC seeds 20-21 (2026-12-24)
+QUEUE = SOURCE_DIR / "scripts" / "field_queue.sh"
 
 
 def lane(name):
-    r = subprocess.run(["bash", str(SOURCE_DIR / "scripts" / "field_queue.sh"), "PIN", "SWEEPS", name, "--dry-run"],
-                       capture_output=True, text=True, timeout=60)
+    r = subprocess.run(["bash", str(QUEUE), "PIN", "SWEEPS", name, "--dry-run"], capture_output=True, text=True,
+                       timeout=60)
     assert r.returncode == 0, r.stderr
     return [(f, int(i)) for f, i in (line.split() for line in r.stdout.splitlines())]
 
@@ -35,19 +36,57 @@ def test_the_two_lanes_run_every_item_once(tmp_path):
     a, b = lane("a"), lane("b")
     counts = Counter(a + b)
     assert [k for k, c in counts.items() if c > 1] == [], "an item is queued twice"
-    expected = planned_items(tmp_path) - LANDED
-    assert set(counts) - planned_items(tmp_path) == set(), "an index beyond its grid"
-    assert sorted(expected - set(counts)) == [], "items no lane runs"
-    assert set(counts) & LANDED == set(), "a landed calibration item is queued again"
+    planned = planned_items(tmp_path)
+    assert set(counts) - planned == set(), "an index beyond its grid"
+    assert sorted(planned - set(counts)) == [], "items no lane runs"
 
 
 def test_the_calibration_comes_first_on_both_lanes():
-    a, b = lane("a"), lane("b")
-    assert a[:4] == [("field_hc", i) for i in (1, 2, 3, 4)]
-    assert b[:3] == [("field_hc", i) for i in (7, 8, 9)]
+    assert lane("a")[:5] == [("field_hc", i) for i in range(5)]
+    assert lane("b")[:5] == [("field_hc", i) for i in range(5, 10)]
 
 
 def test_a_wrong_lane_is_refused():
-    r = subprocess.run(["bash", str(SOURCE_DIR / "scripts" / "field_queue.sh"), "PIN", "SWEEPS", "c", "--dry-run"],
-                       capture_output=True, text=True, timeout=60)
+    r = subprocess.run(["bash", str(QUEUE), "PIN", "SWEEPS", "c", "--dry-run"], capture_output=True, text=True,
+                       timeout=60)
     assert r.returncode == 2 and "lane is a or b" in r.stdout
+
+
+def run_lane_with_stub(tmp_path, kept_rows):
+    """Lane b on a stub pin (this build's usc, an order.sh that only records what it is asked to run) with the
+    given committed rows file; returns the (folder, index) pairs handed to order.sh and the lane's output."""
+    pin, sweeps, kept = tmp_path / "pin", tmp_path / "sweeps", tmp_path / "kept"
+    for d in (pin, kept):
+        d.mkdir()
+    (pin / "usc").symlink_to(USC)
+    for d in ("configs", "models"):
+        (pin / d).symlink_to(SOURCE_DIR / d)
+    (pin / "order.sh").write_text(f'#!/usr/bin/env bash\necho "$(basename "$1") $2" >> {tmp_path}/ran\n')
+    (pin / "order.sh").chmod(0o755)
+    (kept / "field_rows.csv").write_text(kept_rows(sweeps))
+    r = subprocess.run(["bash", str(QUEUE), str(pin), str(sweeps), "b"], capture_output=True, text=True, timeout=240,
+                       env={**os.environ, "USC_KEPT_ROWS": str(kept)})
+    assert r.returncode == 0, r.stderr
+    ran = [(f, int(i)) for f, i in (line.split() for line in (tmp_path / "ran").read_text().splitlines())]
+    return ran, r.stdout
+
+
+def test_a_lane_skips_committed_rows_and_field_cg1_rows_without_maps_run_again(tmp_path):
+    header = "id,index,env,agent,label,seed,gradient_mse\n"
+
+    def rows(sweeps):
+        # The lane plans the folders before it reads this: plan field_hc and field_cg1 here to learn the ids.
+        for folder in ("field_hc", "field_cg1"):
+            run_usc("sweep", "plan", SOURCE_DIR / "configs" / "grids" / f"{FOLDERS[folder]}.yaml", "--out",
+                    sweeps / folder)
+        hc = json.loads((sweeps / "field_hc" / "manifest.json").read_text())["items"]
+        cg1 = json.loads((sweeps / "field_cg1" / "manifest.json").read_text())["items"]
+        return (header + f"{hc[5]['id']},5,,,,,\n{hc[7]['id']},7,,,,,\n"
+                + f"{cg1[0]['id']},0,,,,,\n{cg1[5]['id']},5,,,,,1.25\n{cg1[10]['id']},10,,,,,0.5\n")
+
+    ran, out = run_lane_with_stub(tmp_path, rows)
+    expected = [f for f in lane("b") if f not in {("field_hc", 5), ("field_hc", 7), ("field_cg1", 5),
+                                                    ("field_cg1", 10)}]
+    assert ran == expected
+    assert ("field_cg1", 0) in ran, "a field_cg1 row without cost maps does not count as landed"
+    assert out.count("its row is committed") == 4
