@@ -26,6 +26,7 @@ ConfigRequest request_for(const GridSpec& g, const std::string& env, const std::
 // Each setting alone first, so a bad key or value is reported at its own line of the grid file. A setting
 // that fails alone but passes among all of its row's settings is valid (a rule across keys, e.g.
 // lambda.init <= lambda.max with both set); it is reported at its line only when the whole row fails too.
+// A failure the row has without any setting (a missing MuJoCo model file, say) is reported as it is.
 void check_sets(const GridSpec& g, const std::string& agent, const std::vector<std::string>& sets,
                 const std::vector<int>& lines, const std::string& where, const std::vector<std::string>& row_sets) {
   for (size_t i = 0; i < sets.size(); ++i) {
@@ -37,6 +38,7 @@ void check_sets(const GridSpec& g, const std::string& agent, const std::vector<s
         continue;
       } catch (const UscError&) {
       }
+      resolve_new_run(request_for(g, g.envs.front(), agent, {}, g.seeds.front()));   // throws the row's own error
       const std::string key = sets[i].substr(0, sets[i].find('='));
       throw UscError(located(g.file, i < lines.size() ? lines[i] : 0, 0, where + key, e.what()));
     }

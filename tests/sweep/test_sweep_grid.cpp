@@ -2,6 +2,7 @@
 // expansion order and the stable item ids.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -97,6 +98,21 @@ TEST(SweepGrid, ASettingValidOnlyWithItsRowsOtherSettingsPlans) {
   const std::string e = error_of(head + "variants:\n  x: {agent: sc, set: {agent.lambda.init: 0.3}}\n");
   EXPECT_EQ(e.rfind("g.yaml:5: variants.x.set.agent.lambda.init: ", 0), 0u) << e;
   EXPECT_NE(e.find("larger than lambda.max"), std::string::npos) << e;
+}
+
+// A row that fails without any of its settings (here: no MuJoCo model where USC_MODEL_DIR points) is not blamed
+// on the first setting of its variant.
+TEST(SweepGrid, AFailureWithoutAnySettingIsNotBlamedOnASetting) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "usc_grid_no_models").string();
+  std::filesystem::create_directories(dir);
+  const char* old = std::getenv("USC_MODEL_DIR");
+  const std::string saved = old ? old : "";
+  setenv("USC_MODEL_DIR", dir.c_str(), 1);
+  const std::string e = error_of("envs: [HalfCheetahVelocity]\nagents: []\nseeds: [0]\nvariants:\n  x: {agent: usc, set: {agent.batch: 64}}\n");
+  if (old) setenv("USC_MODEL_DIR", saved.c_str(), 1); else unsetenv("USC_MODEL_DIR");
+  std::filesystem::remove_all(dir);
+  EXPECT_NE(e.find("cannot load MuJoCo model"), std::string::npos) << e;
+  EXPECT_EQ(e.find("variants.x.set"), std::string::npos) << e;
 }
 
 TEST(SweepGrid, UnknownEnvAndCostMapsOfAMujocoTaskAreErrors) {
