@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/reliability/usc_process.h"
+#include "tests/scoped_env.h"
 
 namespace fs = std::filesystem;
 
@@ -149,12 +150,12 @@ TEST(VideoCommandErrors, BadFlagsAreOneLineWithNoFile) {
 
 TEST(VideoCommandErrors, WithoutFfmpegOneLineSaysSoAndPngFramesStillWork) {
   const std::string d = scratch_dir("video_no_ffmpeg");
-  const char* old = std::getenv("PATH");
-  const std::string saved = old ? old : "";
-  ::setenv("PATH", (d + "/empty-bin").c_str(), 1);
-  const auto r = run_usc({"video", "--env", "CarGoal1", "--steps", "3", "--size", "64", "--out", d + "/v.mp4"}, d + "/logs");
-  const auto p = run_usc({"video", "--env", "CarGoal1", "--steps", "3", "--size", "64", "--out", d + "/frames/"}, d + "/logs");
-  ::setenv("PATH", saved.c_str(), 1);
+  ProcResult r, p;
+  {
+    const ScopedEnv path("PATH", d + "/empty-bin");
+    r = run_usc({"video", "--env", "CarGoal1", "--steps", "3", "--size", "64", "--out", d + "/v.mp4"}, d + "/logs");
+    p = run_usc({"video", "--env", "CarGoal1", "--steps", "3", "--size", "64", "--out", d + "/frames/"}, d + "/logs");
+  }
   expect_one_error_line(r, "ffmpeg not found on PATH");
   EXPECT_NE(r.err.find("--out DIR/"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d + "/v.mp4"));

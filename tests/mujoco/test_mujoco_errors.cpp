@@ -17,6 +17,7 @@
 #include "testbed/mujoco/mujoco_envs.h"
 #include "testbed/mujoco/mujoco_errors.h"
 #include "testbed/mujoco/mujoco_model.h"
+#include "tests/scoped_env.h"
 
 namespace usc {
 namespace {
@@ -38,20 +39,6 @@ std::string message_of(const std::function<void()>& f) {
   }
   return "";
 }
-
-// Sets an environment variable for one scope.
-struct ScopedEnv {
-  ScopedEnv(const char* name, const std::string& value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    setenv(name, value.c_str(), 1);
-  }
-  ~ScopedEnv() {
-    if (old_.empty()) unsetenv(name_);
-    else setenv(name_, old_.c_str(), 1);
-  }
-  const char* name_;
-  std::string old_;
-};
 
 TEST(MujocoErrors, UserErrorBecomesException) {
   install_mujoco_handlers();

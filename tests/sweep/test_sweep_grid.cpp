@@ -2,7 +2,6 @@
 // expansion order and the stable item ids.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -10,6 +9,8 @@
 #include "common/error.h"
 #include "sweep/sweep_grid.h"
 #include "sweep/sweep_plan.h"
+#include "tests/scoped_env.h"
+#include "tests/sweep/fresh_dir.h"
 
 namespace usc {
 namespace {
@@ -103,13 +104,12 @@ TEST(SweepGrid, ASettingValidOnlyWithItsRowsOtherSettingsPlans) {
 // A row that fails without any of its settings (here: no MuJoCo model where USC_MODEL_DIR points) is not blamed
 // on the first setting of its variant.
 TEST(SweepGrid, AFailureWithoutAnySettingIsNotBlamedOnASetting) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "usc_grid_no_models").string();
-  std::filesystem::create_directories(dir);
-  const char* old = std::getenv("USC_MODEL_DIR");
-  const std::string saved = old ? old : "";
-  setenv("USC_MODEL_DIR", dir.c_str(), 1);
-  const std::string e = error_of("envs: [HalfCheetahVelocity]\nagents: []\nseeds: [0]\nvariants:\n  x: {agent: usc, set: {agent.batch: 64}}\n");
-  if (old) setenv("USC_MODEL_DIR", saved.c_str(), 1); else unsetenv("USC_MODEL_DIR");
+  const std::string dir = fresh_sweep_dir("grid", "no_models");
+  std::string e;
+  {
+    const ScopedEnv models("USC_MODEL_DIR", dir);
+    e = error_of("envs: [HalfCheetahVelocity]\nagents: []\nseeds: [0]\nvariants:\n  x: {agent: usc, set: {agent.batch: 64}}\n");
+  }
   std::filesystem::remove_all(dir);
   EXPECT_NE(e.find("cannot load MuJoCo model"), std::string::npos) << e;
   EXPECT_EQ(e.find("variants.x.set"), std::string::npos) << e;
