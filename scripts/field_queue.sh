@@ -5,6 +5,10 @@
 # checkpoints. Start both lanes on a 2-core machine:
 #   scripts/field_queue.sh /work/pinned/eb0a194 /work/sweeps a &
 #   scripts/field_queue.sh /work/pinned/eb0a194 /work/sweeps b &
+# Lane `short`, for a sitting's last hours on a core whose lane would start a 3M-step item that cannot finish before
+# the machine may go: the 1M-step car items (CarGoal2, then CarButton1 and CarButton2) in their lanes' order. It can
+# run beside the lane that owns them: an item the other lane is running is busy (usc sweep run's item lock) and
+# skipped, so the two leapfrog and whole seeds still land first.
 # --dry-run as a fourth argument prints the lane's items ("FOLDER INDEX" per line) and plans or runs nothing
 # (python/tests/test_field_queue_script.py checks that the two lanes cover every item once).
 # Folders: field_hc (HalfCheetahVelocity: calibration = Table 1 items 0-9), field_cg1 (CarGoal1, likewise),
@@ -16,9 +20,9 @@
 # has not landed. On field_cg1 a row counts only with its cost maps, which is why its calibration items run again.
 set -euo pipefail
 [ $# -eq 3 ] || { [ $# -eq 4 ] && [ "$4" = --dry-run ]; } || {
-  echo "usage: scripts/field_queue.sh PIN_DIR SWEEPS_DIR a|b [--dry-run]"; exit 2; }
+  echo "usage: scripts/field_queue.sh PIN_DIR SWEEPS_DIR a|b|short [--dry-run]"; exit 2; }
 S="$2"; LANE="$3"; DRY="${4:-}"
-case "$LANE" in a|b) ;; *) echo "field_queue.sh: lane is a or b"; exit 2 ;; esac
+case "$LANE" in a|b|short) ;; *) echo "field_queue.sh: lane is a, b or short"; exit 2 ;; esac
 if [ -z "$DRY" ]; then
   P="$(cd "$1" && pwd)"
   export USC_MODEL_DIR="$P/models"
@@ -64,5 +68,9 @@ case "$LANE" in
     run field_width 1 3       # the 256x256 check, seed 21: ddpg, sc
     run field_t1_rest $(seq_rows 0 3 0 1 2 3 4 5) $(seq_rows 1 3 0 1 2 3 4 5)   # CarButton1, CarButton2
     run field_hc $(seq_rows 0 5 2 3 4 5 | cut -d' ' -f11-20)
+    ;;
+  short)
+    run field_t1_cg2 $(seq_rows 0 5 0 1 2 3 4 5)
+    run field_t1_rest $(seq_rows 0 3 0 1 2 3 4 5) $(seq_rows 1 3 0 1 2 3 4 5)
     ;;
 esac

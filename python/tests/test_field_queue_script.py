@@ -49,7 +49,20 @@ def test_the_calibration_comes_first_on_both_lanes():
 def test_a_wrong_lane_is_refused():
     r = subprocess.run(["bash", str(QUEUE), "PIN", "SWEEPS", "c", "--dry-run"], capture_output=True, text=True,
                        timeout=60)
-    assert r.returncode == 2 and "lane is a or b" in r.stdout
+    assert r.returncode == 2 and "lane is a, b or short" in r.stdout
+
+
+def test_the_short_lane_runs_the_1m_car_items_in_their_lanes_order(tmp_path):
+    """Lane short is for a sitting's last hours: every 1M-step car item (CarGoal2, CarButton1, CarButton2) in the
+    order lanes a and b run them, and nothing else (no 3M item, no MuJoCo task)."""
+    short = lane("short")
+    planned_items(tmp_path)
+    manifests = {f: json.loads((tmp_path / f / "manifest.json").read_text())["items"]
+                 for f in ("field_t1_cg2", "field_t1_rest")}
+    car_1m = [(f, i) for f, i in lane("a") + lane("b") if f in manifests
+              and manifests[f][i]["env"] in ("CarGoal2", "CarButton1", "CarButton2")]
+    assert len(car_1m) == 30 + 36 and short == car_1m
+    assert all(manifests[f][i]["steps"] == 1_000_000 for f, i in short)
 
 
 def run_lane_with_stub(tmp_path, kept_rows):
