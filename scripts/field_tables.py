@@ -6,9 +6,10 @@
 Without ROWS, the per-folder files of docs/results/ that exist, in this order: the HalfCheetahVelocity and CarGoal1
 calibrations, then Table 1's CarGoal1, CarGoal2 and the rest. Columns are the union of the files' (in first-seen
 order; a row without a column leaves it empty). An id in two files is one item run twice (CarGoal1's calibration
-items run again for their cost maps): the later row wins, and the script says whether the re-run reproduced the
-evaluation exactly (same pinned build on another machine's CPU may not: -march=native). Two rows of one id that
-disagree on what the item is (index, env, agent, label, seed, steps) are an error naming both lines.
+items run again for their cost maps) or one row kept in both (`usc sweep collect --keep`): the later row wins, and
+for a re-run (the rows differ in any shared column) the script says whether it reproduced the evaluation exactly
+(the same pinned build on another machine's CPU may not: -march=native). Two rows of one id that disagree on what
+the item is (index, env, agent, label, seed, steps) are an error naming both lines.
 """
 import argparse
 import csv
@@ -41,6 +42,8 @@ def merge(paths):
                         if old.get(k) != row.get(k):
                             raise SystemExit(f"field_tables.py: {here}: id {row['id']}: {k} is '{row.get(k)}', "
                                              f"{where[row['id']]} has '{old.get(k)}'")
+                    if all(old.get(k) == row.get(k) for k in set(old) & set(row)):
+                        continue   # the same row kept in two files (usc sweep collect --keep), not a re-run
                     what = f"{row['env']} {row['label']} seed {row['seed']}"
                     diff = [k for k in EVALUATION if old.get(k) != row.get(k)]
                     notes.append(f"{what}: re-run reproduces {where[row['id']]} exactly" if not diff else
