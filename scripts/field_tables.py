@@ -13,8 +13,11 @@ the item is (index, env, agent, label, seed, steps) are an error naming both lin
 """
 import argparse
 import csv
+import io
 import sys
 from pathlib import Path
+
+from sweep_files import write_atomic
 
 RESULTS = Path(__file__).resolve().parent.parent / "docs" / "results"
 DEFAULT = ["field_calibration_halfcheetah.csv", "field_calibration_cargoal1.csv", "field_table1_cargoal1.csv",
@@ -63,18 +66,15 @@ def main():
     header, rows, notes = merge(paths)
     for n in notes:
         print(n, file=sys.stderr)
+    text = io.StringIO()
+    w = csv.DictWriter(text, fieldnames=header, lineterminator="\n")
+    w.writeheader()
+    w.writerows(rows)
     if a.out:
-        tmp = Path(a.out + ".tmp")
-        with open(tmp, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=header, lineterminator="\n")
-            w.writeheader()
-            w.writerows(rows)
-        tmp.replace(a.out)
+        write_atomic(a.out, text.getvalue())
         print(f"{len(rows)} rows from {len(paths)} files -> {a.out}", file=sys.stderr)
     else:
-        w = csv.DictWriter(sys.stdout, fieldnames=header, lineterminator="\n")
-        w.writeheader()
-        w.writerows(rows)
+        sys.stdout.write(text.getvalue())
 
 
 if __name__ == "__main__":

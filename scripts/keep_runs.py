@@ -14,19 +14,14 @@ renamed, so an interrupted copy leaves no half-written file.
 import argparse
 import csv
 import io
-import shutil
 import sys
 from pathlib import Path
+
+from sweep_files import write_atomic
 
 ROOT = Path(__file__).resolve().parent.parent
 COPIED = ["config.json", "final.json", "eval.json", "eval.csv"]
 EVERY = 10_000   # env steps between the training rows kept (test rounds are all kept)
-
-
-def write_atomic(path, text):
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(path)
 
 
 def cut_progress(text):

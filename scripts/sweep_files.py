@@ -50,10 +50,16 @@ def gamma_cost(run_dir):
         return float(json.load(f)["config"]["agent"]["gamma_cost"])
 
 
+def write_atomic(path, text):
+    """Writes `text` to a temporary file beside `path` and renames it, so no half-written file."""
+    path = str(path)
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
 def emit(text, out=None):
-    """Prints `text`; with `out`, writes it to a temporary file first and renames it, so no half-written report."""
+    """Prints `text`; with `out`, also writes it there (write_atomic)."""
     if out:
-        with open(out + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(out + ".tmp", out)
+        write_atomic(out, text)
     print(text, end="")
